@@ -1,0 +1,91 @@
+//! The [`Model`]: everything that is built once and never changes while
+//! stepping — rest shape, topology, springs, masses, pins, forces, colliders.
+
+mod builder;
+mod mass;
+mod pins;
+mod spec;
+mod springs;
+
+pub use builder::ModelBuilder;
+pub use pins::PinGroup;
+pub use spec::*;
+pub use springs::{SpringGather, Springs};
+
+use crate::collide::Collider;
+use crate::self_collision::MarbleSettings;
+use crate::topology::Csr;
+use glam::Vec3;
+use std::ops::Range;
+
+/// What the model remembers about one cloth.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ClothInfo {
+    pub name: String,
+    /// Its vertices in the model's arrays.
+    pub vertices: Range<u32>,
+    /// Its triangles in [`Model::triangles`].
+    pub triangles: Range<u32>,
+    /// Grid resolution (nx, ny) when the cloth was made from a grid.
+    pub grid: Option<(u32, u32)>,
+    /// Rest area [m²].
+    pub area: f32,
+    /// Total mass [kg].
+    pub mass: f32,
+}
+
+/// An immutable cloth model: several cloths are concatenated into one set of
+/// arrays (structure of arrays, in vertex order), so one solver steps them all
+/// and marbles of different cloths collide with each other.
+#[derive(Debug, Clone)]
+pub struct Model {
+    /// Rest (and initial) positions [m].
+    pub rest_positions: Vec<Vec3>,
+    /// Initial velocities [m/s].
+    pub initial_velocities: Vec<Vec3>,
+    /// Triangles, counter-clockwise around the front normal, global vertex indices.
+    pub triangles: Vec<[u32; 3]>,
+    /// Lumped vertex masses [kg].
+    pub mass: Vec<f32>,
+    /// 1/mass for free vertices, 0 for pinned ones [1/kg].
+    pub inv_mass: Vec<f32>,
+    /// Every spring once, in a fixed order (by cloth, then kind, then position).
+    pub springs: Springs,
+    /// The same springs seen from each vertex (each spring twice), for a
+    /// race-free, fixed-order gather of spring forces.
+    pub gather: SpringGather,
+    /// For each vertex, the triangles that use it.
+    pub vertex_triangles: Csr,
+    /// Pin groups; their vertices have `inv_mass == 0`.
+    pub pins: Vec<PinGroup>,
+    pub forces: ForceParams,
+    pub cloths: Vec<ClothInfo>,
+    /// Solid objects the cloth collides with (vertex only).
+    pub colliders: Vec<Collider>,
+    /// Cloth–cloth collisions with marbles; `None` turns them off.
+    pub self_collision: Option<MarbleSettings>,
+}
+
+impl Model {
+    pub fn vertex_count(&self) -> usize {
+        self.rest_positions.len()
+    }
+    pub fn total_mass(&self) -> f32 {
+        self.mass.iter().sum()
+    }
+    /// True when the vertex is held by a pin group.
+    #[inline]
+    pub fn is_pinned(&self, v: usize) -> bool {
+        self.inv_mass[v] == 0.0
+    }
+    /// Moves every pinned vertex to where its group is at time `t` [s].
+    pub fn place_pins(&self, t: f64, positions: &mut [Vec3]) {
+        for g in &self.pins {
+            g.place(&self.rest_positions, t, positions);
+        }
+    }
+    /// Mean rest length of structural springs [m] (0 if there are none).
+    pub fn mean_edge_length(&self) -> f32 {
+        self.springs.mean_rest_length(crate::topology::SpringKind::Structural)
+    }
+}

@@ -1,0 +1,133 @@
+//! The [`Solver`]: one step is integrate → cloth–object response →
+//! marble (cloth–cloth) response → blow-up guard. The solver holds only
+//! scratch buffers; everything persistent is in the [`Model`] and [`State`].
+
+use crate::collide::{self, ContactStats};
+use crate::error::{BLOWUP_HINT, StepError};
+use crate::integrate::{self, Integrator, IntegratorScratch};
+use crate::model::Model;
+use crate::self_collision::{self, MarbleStats};
+use crate::state::State;
+use glam::Vec3;
+
+/// How the solver steps. Physical parameters live in the [`Model`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolverSettings {
+    /// Default [`Integrator::SymplecticEuler`].
+    pub integrator: Integrator,
+    /// Blow-up guard: a spring longer than this multiple of its rest length
+    /// stops the simulation. Dimensionless; default 10 — no cloth stretches
+    /// that far, while a diverging explicit step passes it within a few steps.
+    pub max_stretch: f32,
+    /// Passes of the cloth–object response, so a vertex pushed out of one
+    /// collider into another is resolved too. Default 4.
+    pub collision_passes: u32,
+}
+
+impl Default for SolverSettings {
+    fn default() -> Self {
+        SolverSettings { integrator: Integrator::SymplecticEuler, max_stretch: 10.0, collision_passes: 4 }
+    }
+}
+
+/// What one step did.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StepReport {
+    pub contacts: ContactStats,
+    pub marbles: MarbleStats,
+}
+
+impl StepReport {
+    /// Combines the reports of the substeps of a frame (maxima and last values).
+    pub fn merge(&mut self, later: &StepReport) {
+        self.contacts.merge(&later.contacts);
+        self.marbles.merge(&later.marbles);
+    }
+}
+
+/// Steps a [`State`] of a [`Model`]. Holds scratch buffers only.
+#[derive(Debug, Clone)]
+pub struct Solver {
+    settings: SolverSettings,
+    integrator: IntegratorScratch,
+    /// Positions at the start of the current step.
+    start: Vec<Vec3>,
+    marbles: self_collision::Workspace,
+}
+
+impl Solver {
+    pub fn new(model: &Model, settings: SolverSettings) -> Solver {
+        let n = model.vertex_count();
+        Solver {
+            settings,
+            integrator: IntegratorScratch::new(n, settings.integrator),
+            start: vec![Vec3::ZERO; n],
+            marbles: self_collision::Workspace::default(),
+        }
+    }
+
+    pub fn settings(&self) -> &SolverSettings {
+        &self.settings
+    }
+
+    /// Advances `state` by `dt` seconds.
+    pub fn step(&mut self, model: &Model, state: &mut State, dt: f32) -> Result<StepReport, StepError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(StepError::InvalidTimeStep(dt));
+        }
+        let t0 = state.time;
+        self.start.copy_from_slice(&state.positions);
+        integrate::advance(self.settings.integrator, model, state, dt, &mut self.integrator);
+        let t1 = t0 + dt as f64;
+        let passes = self.settings.collision_passes;
+        let mut report = StepReport {
+            contacts: collide::respond(model, &self.start, state, t0, t1, passes),
+            ..StepReport::default()
+        };
+        if let Some(settings) = &model.self_collision {
+            report.marbles = self_collision::respond(model, settings, &self.start, state, dt, &mut self.marbles);
+            if report.marbles.moved > 0 && !model.colliders.is_empty() {
+                // Backing up must not leave a vertex inside an object.
+                let again = collide::respond(model, &self.start, state, t0, t1, passes);
+                report.contacts.still_inside = again.still_inside;
+            }
+        }
+        state.time = t1;
+        let step = state.step;
+        state.step += 1;
+        self.guard(model, state, step)?;
+        Ok(report)
+    }
+
+    /// Advances by one frame of `frame_dt` seconds in `substeps` equal steps.
+    pub fn frame(&mut self, model: &Model, state: &mut State, frame_dt: f32, substeps: u32) -> Result<StepReport, StepError> {
+        let dt = frame_dt / substeps.max(1) as f32;
+        let mut total = StepReport::default();
+        for _ in 0..substeps.max(1) {
+            let r = self.step(model, state, dt)?;
+            total.merge(&r);
+        }
+        Ok(total)
+    }
+
+    /// The blow-up guard: every value finite, no spring past the stretch limit.
+    fn guard(&self, model: &Model, state: &State, step: u64) -> Result<(), StepError> {
+        let fail = |vertex: usize, cause: String| StepError::BlowUp { step, time: state.time, vertex: vertex as u32, cause, hint: BLOWUP_HINT };
+        for (i, (x, v)) in state.positions.iter().zip(&state.velocities).enumerate() {
+            if !x.is_finite() {
+                return Err(fail(i, format!("non-finite position {x}")));
+            }
+            if !v.is_finite() {
+                return Err(fail(i, format!("non-finite velocity {v}")));
+            }
+        }
+        let (ratio, s) = model.springs.max_stretch(&state.positions);
+        if ratio > self.settings.max_stretch {
+            return Err(fail(
+                model.springs.a[s] as usize,
+                format!("a {} spring stretched to {ratio:.1}x its rest length (limit {}x)", model.springs.kind[s].name(), self.settings.max_stretch),
+            ));
+        }
+        Ok(())
+    }
+}
