@@ -18,7 +18,10 @@ pub enum Stiffness {
     /// rest length and A_e the spring's share of the cloth area (proportional to
     /// the lumped areas of its two ends, normalised so that the shares of one
     /// kind add up to the cloth's area). A uniform strain then stores the same
-    /// energy, ½·Y·ε²·A, at every resolution and on any mesh.
+    /// energy, ½·Y·ε²·A, at every resolution and on any mesh, and springs
+    /// along a direction keep the same stiffness when cells change shape. (The
+    /// two shear diagonals of a non-square grid cell are not symmetric, so a
+    /// uniaxial load sees slightly different shear stiffness there.)
     Modulus(f32),
 }
 
