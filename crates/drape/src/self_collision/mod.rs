@@ -1,19 +1,17 @@
-//! Cloth–cloth collisions with marbles. PLACEHOLDER: replaced by the self-collision work.
+//! Cloth–cloth collisions with marbles: a virtual sphere of radius r on every
+//! vertex; two marbles collide when their vertices are closer than 2r, unless
+//! the pair is exempt (joined by a spring, or — by choice — close at rest).
+//!
+//! The response is still a placeholder in this revision: only the settings
+//! are final.
 
-use crate::error::ModelError;
+mod settings;
+
+pub use settings::{Exemption, MarbleRadius, MarbleResponse, MarbleSettings, VelocityResponse};
+
 use crate::model::Model;
 use crate::state::State;
 use glam::Vec3;
-
-/// Marble self-collision parameters.
-#[derive(Debug, Clone, PartialEq)]
-pub struct MarbleSettings {}
-
-impl MarbleSettings {
-    pub(crate) fn validated(self, _model: &Model) -> Result<Self, ModelError> {
-        Ok(self)
-    }
-}
 
 /// What the marble response did in a step (or a frame, merged).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
