@@ -1,12 +1,38 @@
-//! Cloth–object collisions (vertex only). PLACEHOLDER: replaced by the collide module work.
+//! Cloth–object collisions, the notes' "easy-to-implement model": only
+//! vertices, only their end-of-step positions. A vertex that ends a step
+//! inside a [`Collider`] (grown by its thickness) is moved out by the
+//! collider's [`Response`] — stick, slide or Coulomb friction — and its
+//! velocity made to agree with the move.
+//!
+//! Every shape answers one query, [`Shape::project_local`] (closest surface
+//! point, outward normal, inside flag, signed distance, in the collider's own
+//! frame); detection and response are built on it. The analytic primitives
+//! are hand-written, one file each; meshes go through parry3d's BVH and
+//! pseudo-normals.
 
+mod box_shape;
+mod capsule;
+mod collider;
+mod cylinder;
+mod frame;
+pub mod mesh;
+mod plane;
+mod pose;
+mod respond;
+mod response;
+mod shape;
+mod sphere;
+
+pub use collider::Collider;
+pub use mesh::MeshShape;
+pub use pose::{ColliderMotion, Pose, PoseKeyframe};
+pub use response::Response;
+pub use shape::{Projection, Shape};
+
+use crate::error::ModelError;
 use crate::model::Model;
 use crate::state::State;
 use glam::Vec3;
-
-/// A solid object the cloth collides with.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Collider {}
 
 /// What the cloth–object response did in a step (or a frame, merged).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -28,7 +54,19 @@ impl ContactStats {
 }
 
 /// Applies every collider's response to the end-of-step state.
-pub fn respond(model: &Model, _start: &[Vec3], _state: &mut State, _t0: f64, _t1: f64, _passes: u32) -> ContactStats {
-    let _ = model;
-    ContactStats::default()
+///
+/// `start` holds the positions at the start of the step (time `t0` [s]);
+/// `state` the integrated ones at `t1`. Each free vertex (pinned ones are
+/// never moved) is tested against every collider in the collider's frame at
+/// `t1`, in model order, for up to `passes` sweeps (a vertex pushed from one
+/// collider into another is resolved by the next sweep). `contacts` and
+/// `max_penetration` describe the first sweep, before any response;
+/// `still_inside` counts vertices left deeper than a rounding tolerance
+/// after the last. Deterministic, allocation-free for up to 16 colliders.
+pub fn respond(model: &Model, start: &[Vec3], state: &mut State, t0: f64, t1: f64, passes: u32) -> ContactStats {
+    respond::respond(model, start, state, t0, t1, passes)
+}
+
+pub(crate) fn invalid(field: String, message: impl Into<String>) -> ModelError {
+    ModelError::InvalidCollider { field, message: message.into() }
 }

@@ -1,0 +1,125 @@
+//! A closed triangle mesh collider. Queries go through parry3d's `TriMesh`:
+//! a BVH finds the closest triangle, and the angle-weighted pseudo-normal of
+//! the closest feature (face, edge or vertex) says whether the point is
+//! inside — exact for a closed, consistently wound mesh.
+
+mod torus;
+mod validate;
+
+pub use torus::torus;
+
+use super::Projection;
+use crate::error::ModelError;
+use glam::Vec3;
+use parry3d::query::PointQueryWithLocation;
+use parry3d::shape::{TriMesh, TriMeshFlags, TrianglePointLocation};
+
+/// A validated closed mesh with its acceleration structure. Build it once and
+/// share it (`Arc`) between colliders.
+#[derive(Clone)]
+pub struct MeshShape {
+    mesh: TriMesh,
+    /// Axis-aligned bounds in the collider frame [m].
+    min: Vec3,
+    max: Vec3,
+    volume: f64,
+    reversed: bool,
+}
+
+impl std::fmt::Debug for MeshShape {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("MeshShape")
+            .field("vertices", &self.mesh.vertices().len())
+            .field("triangles", &self.mesh.num_triangles())
+            .field("min", &self.min)
+            .field("max", &self.max)
+            .field("volume", &self.volume)
+            .finish()
+    }
+}
+
+impl PartialEq for MeshShape {
+    fn eq(&self, other: &Self) -> bool {
+        self.mesh.vertices() == other.mesh.vertices() && self.mesh.indices() == other.mesh.indices()
+    }
+}
+
+impl MeshShape {
+    /// Checks the mesh (see the module docs of `validate`: closed, consistently
+    /// wound, indices in range, finite, no zero-area triangle, non-zero volume)
+    /// and builds its BVH. Positions are in the collider's frame [m]. A mesh
+    /// wound clockwise seen from outside is accepted and its triangles reversed
+    /// ([`MeshShape::reversed`]): a closed mesh has one interior either way.
+    /// `field` names the mesh in errors (e.g. `collider[1].mesh`).
+    pub fn new(positions: Vec<Vec3>, mut triangles: Vec<[u32; 3]>, field: &str) -> Result<MeshShape, ModelError> {
+        let signed = validate::check(&positions, &triangles, field)?;
+        let reversed = signed < 0.0;
+        if reversed {
+            for t in &mut triangles {
+                t.swap(1, 2);
+            }
+        }
+        let (min, max) = positions.iter().fold((Vec3::INFINITY, Vec3::NEG_INFINITY), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+        let mesh = TriMesh::with_flags(positions, triangles, TriMeshFlags::ORIENTED)
+            .map_err(|e| super::invalid(field.to_string(), format!("cannot build the mesh: {e}")))?;
+        Ok(MeshShape { mesh, min, max, volume: signed.abs(), reversed })
+    }
+
+    pub fn positions(&self) -> &[Vec3] {
+        self.mesh.vertices()
+    }
+    /// Triangles, counter-clockwise seen from outside.
+    pub fn triangles(&self) -> &[[u32; 3]] {
+        self.mesh.indices()
+    }
+    /// Lower and upper corner of the bounding box [m].
+    pub fn bounds(&self) -> (Vec3, Vec3) {
+        (self.min, self.max)
+    }
+    /// Enclosed volume [m³].
+    pub fn volume(&self) -> f64 {
+        self.volume
+    }
+    /// True when the input was wound clockwise and was reversed.
+    pub fn reversed(&self) -> bool {
+        self.reversed
+    }
+
+    #[inline]
+    pub(crate) fn culls(&self, p: Vec3, margin: f32) -> bool {
+        let m = Vec3::splat(margin);
+        p.cmplt(self.min - m).any() || p.cmpgt(self.max + m).any()
+    }
+
+    /// Closest surface point, outward normal and inside test (collider frame).
+    pub fn project(&self, p: Vec3) -> Projection {
+        let (proj, (tri, location)) = self.mesh.project_local_point_and_get_location(p, false);
+        let diff = p - proj.point;
+        let d = diff.length();
+        let inside = proj.is_inside && d > 0.0;
+        // Far from the surface the offset gives the normal; on it (where the
+        // offset's direction is noise) the feature's pseudo-normal does.
+        let scale = 1.0 + p.abs().max_element();
+        let normal = if d > 1e-6 * scale {
+            if inside { -diff / d } else { diff / d }
+        } else {
+            self.pseudo_normal(tri, location)
+        };
+        Projection { point: proj.point, normal, inside, distance: if inside { -d } else { d } }
+    }
+
+    /// Unit outward pseudo-normal of the feature a projection landed on.
+    fn pseudo_normal(&self, tri: u32, location: TrianglePointLocation) -> Vec3 {
+        let face = self.mesh.triangle(tri).normal().unwrap_or(Vec3::Y);
+        let Some(pn) = self.mesh.pseudo_normals() else { return face };
+        let n = match location {
+            TrianglePointLocation::OnEdge(i, _) => pn.edges_pseudo_normal.get(tri as usize).map(|e| e[i as usize]),
+            TrianglePointLocation::OnVertex(i) => {
+                let v = self.mesh.indices()[tri as usize][i as usize];
+                pn.vertices_pseudo_normal.get(v as usize).copied()
+            }
+            TrianglePointLocation::OnFace(..) | TrianglePointLocation::OnSolid => None,
+        };
+        n.and_then(|n| n.try_normalize()).unwrap_or(face)
+    }
+}

@@ -1,0 +1,138 @@
+//! The cloth–object response of one step, as the notes' easy model: only
+//! vertices, only their end-of-step positions; a vertex inside a collider
+//! (grown by its thickness) is moved out by the collider's [`Response`], and
+//! its velocity made to agree.
+
+use super::collider::Collider;
+use super::frame::Frame;
+use super::response::Response;
+use super::shape::Projection;
+use super::ContactStats;
+use crate::model::Model;
+use crate::state::State;
+use glam::Vec3;
+
+/// Colliders whose per-step frames live on the stack; more than this take one
+/// small heap allocation per step.
+const STACK_FRAMES: usize = 16;
+
+/// See [`super::respond`].
+pub fn respond(model: &Model, start: &[Vec3], state: &mut State, t0: f64, t1: f64, passes: u32) -> ContactStats {
+    let colliders = &model.colliders;
+    let mut stats = ContactStats::default();
+    if colliders.is_empty() {
+        return stats;
+    }
+    let mut stack = [Frame::default(); STACK_FRAMES];
+    let heap: Vec<Frame>;
+    let frames: &[Frame] = if colliders.len() <= STACK_FRAMES {
+        for (f, c) in stack.iter_mut().zip(colliders) {
+            *f = Frame::new(c, t0, t1);
+        }
+        &stack[..colliders.len()]
+    } else {
+        heap = colliders.iter().map(|c| Frame::new(c, t0, t1)).collect();
+        &heap
+    };
+    let passes = passes.max(1);
+    let vertices = state.positions.iter_mut().zip(state.velocities.iter_mut()).zip(start).zip(&model.inv_mass);
+    for (((x, v), &s), &w) in vertices {
+        if w != 0.0 {
+            resolve_vertex(colliders, frames, passes, s, x, v, &mut stats);
+        }
+    }
+    stats
+}
+
+/// Up to `passes` sweeps over the colliders for one free vertex.
+#[inline]
+fn resolve_vertex(cs: &[Collider], frames: &[Frame], passes: u32, s: Vec3, x: &mut Vec3, v: &mut Vec3, stats: &mut ContactStats) {
+    let mut touched = false;
+    for pass in 0..passes {
+        let mut hit = false;
+        for (c, f) in cs.iter().zip(frames) {
+            let Some((proj, depth)) = contact(c, f, *x) else { continue };
+            hit = true;
+            if pass == 0 {
+                touched = true;
+                stats.max_penetration = stats.max_penetration.max(depth);
+            }
+            apply(c, f, &proj, depth, s, x, v);
+        }
+        if !hit {
+            stats.contacts += touched as u32;
+            return;
+        }
+    }
+    stats.contacts += touched as u32;
+    let tolerance = skin(*x);
+    if cs.iter().zip(frames).any(|(c, f)| contact(c, f, *x).is_some_and(|(_, depth)| depth > tolerance)) {
+        stats.still_inside += 1;
+    }
+}
+
+/// The collider-frame projection and penetration depth [m] (> 0) of a world
+/// point that is in contact at the end of the step.
+#[inline]
+fn contact(c: &Collider, f: &Frame, x: Vec3) -> Option<(Projection, f32)> {
+    let local = f.local(x);
+    let th = c.thickness();
+    if c.shape().culls(local, th) {
+        return None;
+    }
+    let proj = c.shape().project_local(local);
+    let depth = th - proj.distance;
+    (depth > 0.0).then_some((proj, depth))
+}
+
+/// How far past the thickness a pushed-out vertex is placed [m]: a few units
+/// in the last place of its coordinates, so rounding does not leave it a
+/// hair inside. Also the depth below which a vertex is not "still inside".
+#[inline]
+fn skin(x: Vec3) -> f32 {
+    4.0 * f32::EPSILON * (1.0 + x.abs().max_element())
+}
+
+/// Moves one vertex out of one collider and sets its velocity.
+fn apply(c: &Collider, f: &Frame, proj: &Projection, depth: f32, s: Vec3, x: &mut Vec3, v: &mut Vec3) {
+    let n = f.rotate(proj.normal);
+    let on_surface = f.world(proj.point);
+    let surface = on_surface + n * (c.thickness() + skin(on_surface));
+    match c.response() {
+        Response::Stick => {
+            let carried = f.carry(s);
+            let target = if contact(c, f, carried).is_some() { surface } else { carried };
+            *x = target;
+            *v = f.surface_velocity(target);
+        }
+        Response::Slide => {
+            *x = surface;
+            *v = contact_velocity(*v, f.surface_velocity(surface), n, 1.0);
+        }
+        Response::Friction(mu) => {
+            // Tangential displacement over the step relative to the surface.
+            let d = surface - f.carry(s);
+            let tangential = d - n * n.dot(d);
+            let len = tangential.length();
+            let reduce = mu * depth;
+            let (target, keep) = if len <= reduce {
+                (surface - tangential, 0.0)
+            } else {
+                (surface - tangential * (reduce / len), 1.0 - reduce / len)
+            };
+            *x = target;
+            *v = contact_velocity(*v, f.surface_velocity(target), n, keep);
+        }
+    }
+}
+
+/// Velocity after contact, relative to the surface velocity `vs`: the inward
+/// normal part removed, the tangential part scaled by `keep` (the same factor
+/// the tangential displacement was scaled by, so the two agree).
+#[inline]
+fn contact_velocity(v: Vec3, vs: Vec3, n: Vec3, keep: f32) -> Vec3 {
+    let vr = v - vs;
+    let vn = n.dot(vr);
+    let tangential = vr - n * vn;
+    vs + n * vn.max(0.0) + tangential * keep
+}

@@ -1,0 +1,55 @@
+//! [`Response`]: what a collider does to a vertex it finds inside it.
+
+use super::invalid;
+use crate::error::ModelError;
+
+/// How a collider answers a vertex that ends a step inside it.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Response {
+    /// Infinite friction: the vertex goes back to its start-of-step position,
+    /// carried along with the collider's motion over the step, and moves with
+    /// the surface.
+    Stick,
+    /// Frictionless: the vertex goes to the closest surface point. The default,
+    /// the notes' "repelled" point.
+    #[default]
+    Slide,
+    /// Coulomb friction with coefficient μ (dimensionless, ≥ 0): to the
+    /// surface, then the tangential displacement relative to the surface is
+    /// reduced by μ × the penetration depth removed (sticking if that is more
+    /// than all of it). μ = 0 is [`Response::Slide`].
+    Friction(f32),
+}
+
+impl Response {
+    pub const NAMES: &'static str = "stick, slide, friction";
+
+    /// The friction coefficient: 0 for `Slide`, ∞ for `Stick`.
+    pub fn mu(self) -> f32 {
+        match self {
+            Response::Stick => f32::INFINITY,
+            Response::Slide => 0.0,
+            Response::Friction(mu) => mu,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Response::Stick => "stick",
+            Response::Slide => "slide",
+            Response::Friction(_) => "friction",
+        }
+    }
+
+    pub(crate) fn validated(self, field: &str) -> Result<Response, ModelError> {
+        if let Response::Friction(mu) = self {
+            if !(mu.is_finite() && mu >= 0.0) {
+                return Err(invalid(format!("{field}.friction"), format!("expected a non-negative friction coefficient, got {mu}")));
+            }
+            if mu == 0.0 {
+                return Ok(Response::Slide);
+            }
+        }
+        Ok(self)
+    }
+}
