@@ -24,6 +24,7 @@ pub mod collide;
 pub mod error;
 pub mod forces;
 pub mod integrate;
+pub mod intersect;
 pub mod model;
 mod parallel;
 pub mod self_collision;

@@ -1,17 +1,60 @@
-//! Cloth–cloth collisions with marbles: a virtual sphere of radius r on every
-//! vertex; two marbles collide when their vertices are closer than 2r, unless
-//! the pair is exempt (joined by a spring, or — by choice — close at rest).
+//! Cloth–cloth collisions with marbles.
 //!
-//! The response is still a placeholder in this revision: only the settings
-//! are final.
+//! A virtual sphere (marble) of radius r sits on every vertex. Two marbles
+//! collide when their vertices are closer than 2r, unless the pair is exempt:
+//! joined by a spring (structural, shear or bend), or — under
+//! [`Exemption::SpringsAndRestDistance`], the default for meshes — of the same
+//! cloth and closer than 2r at rest. The exemption lets r exceed half the edge
+//! length, so the marbles cover the whole surface (see [`MarbleRadius`]).
+//!
+//! After the integrator and the cloth–object response, [`respond`] finds the
+//! overlapping pairs with a spatial hash ([`spatial_hash`]) and resolves them:
+//!
+//! * [`MarbleResponse::BackUp`] (default) backs the vertices up along their
+//!   straight start → end paths; the time stays at the end of the step.
+//!   **Guarantee:** if no two non-exempt marbles overlap at the start of the
+//!   step, none overlaps at its end, whatever the iteration cap. **Where it
+//!   does not hold:** a pinned vertex cannot be backed up (a keyframed pin can
+//!   drive its marble into another, which then stays overlapped if the other
+//!   vertex's start was already inside), pairs that overlapped at the start
+//!   are only pushed apart by a separation sweep, and the cloth–object
+//!   response the solver re-applies afterwards may push vertices together.
+//!   Such overlaps are counted in [`MarbleStats::remaining_pairs`]; they are
+//!   not sticky, the next steps push them apart. Only end positions are
+//!   checked: a marble that passes entirely through another within one step
+//!   (a step longer than 2r / relative speed) is not seen, and neither are
+//!   crossings of triangles between vertices whose marbles stay apart — the
+//!   radius default is chosen so that this needs a stretch well beyond the
+//!   cloth's (see [`MarbleRadius`]).
+//! * [`MarbleResponse::Separate`] pushes each pair apart to 2r; no guarantee,
+//!   overlaps may remain after its sweeps.
+//!
+//! Then the moved vertices' velocities are zeroed or bounced
+//! ([`VelocityResponse`]). Everything is serial and in a fixed order (pairs
+//! sorted by vertex index), so the result does not depend on thread count;
+//! the [`Workspace`] buffers are reused, so steps do not allocate once their
+//! sizes have settled.
 
+mod backup;
+mod exemption;
+mod separate;
 mod settings;
+pub mod spatial_hash;
+mod velocity;
 
 pub use settings::{Exemption, MarbleRadius, MarbleResponse, MarbleSettings, VelocityResponse};
 
 use crate::model::Model;
 use crate::state::State;
+use exemption::Exempt;
 use glam::Vec3;
+use spatial_hash::SpatialHash;
+
+pub(crate) use exemption::no_overlap_at_start;
+
+/// Relative margin over 2r that the responses aim at, so that rounding leaves
+/// a resolved pair at or beyond 2r: 2⁻¹², invisible.
+const MARGIN: f32 = 1.0 / 4096.0;
 
 /// What the marble response did in a step (or a frame, merged).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -20,7 +63,8 @@ pub struct MarbleStats {
     pub overlapping_pairs: u32,
     /// Vertices moved by the response.
     pub moved: u32,
-    /// Overlapping pairs left after the response (0 for the back-up response).
+    /// Overlapping pairs left after the response (0 for the back-up response
+    /// when the step started without overlap).
     pub remaining_pairs: u32,
 }
 
@@ -32,10 +76,83 @@ impl MarbleStats {
     }
 }
 
-/// Scratch buffers (spatial hash, pair lists).
+/// Scratch buffers of the marble response, reused from step to step.
 #[derive(Debug, Clone, Default)]
-pub struct Workspace {}
+pub struct Workspace {
+    pub(crate) hash: SpatialHash,
+    /// Overlapping pairs being resolved.
+    pub(crate) pairs: Vec<(u32, u32)>,
+    /// Every pair that collided in this step (for the bounce response).
+    pub(crate) contacts: Vec<(u32, u32)>,
+    /// Pairs that overlap between their back-up targets.
+    pub(crate) stuck: Vec<(u32, u32)>,
+    /// Back-up target of each vertex: its start, or its end if pinned.
+    pub(crate) base: Vec<Vec3>,
+    /// Per vertex: fraction of its displacement kept in this pass (1 = all).
+    pub(crate) scale: Vec<f32>,
+    /// Per vertex: moved in this step.
+    pub(crate) moved: Vec<bool>,
+    pub(crate) moved_list: Vec<u32>,
+    /// Per vertex: in `active` (separation sweeps).
+    pub(crate) flag: Vec<bool>,
+    /// Vertices moved in the last pass or sweep.
+    pub(crate) active: Vec<u32>,
+}
 
-pub fn respond(_model: &Model, _s: &MarbleSettings, _start: &[Vec3], _state: &mut State, _dt: f32, _ws: &mut Workspace) -> MarbleStats {
-    MarbleStats::default()
+impl Workspace {
+    fn prepare(&mut self, n: usize) {
+        self.scale.resize(n, 1.0);
+        self.moved.resize(n, false);
+        self.flag.resize(n, false);
+        self.moved_list.clear();
+        self.contacts.clear();
+        self.stuck.clear();
+    }
+}
+
+/// True when vertices `a` and `b` never collide under `settings` (validated
+/// on `model`): joined by a spring, or exempt by rest distance.
+pub fn is_exempt(model: &Model, settings: &MarbleSettings, a: u32, b: u32) -> bool {
+    Exempt::new(model, settings).is_exempt(a, b)
+}
+
+/// The overlapping non-exempt marble pairs (i < j, sorted) at `positions`,
+/// into `out`. `positions` has one entry per model vertex.
+pub fn overlapping_pairs(model: &Model, settings: &MarbleSettings, positions: &[Vec3], ws: &mut Workspace, out: &mut Vec<(u32, u32)>) {
+    let d = 2.0 * settings.radius_m();
+    out.clear();
+    if !(d > 0.0) {
+        return;
+    }
+    let exempt = Exempt::new(model, settings);
+    ws.hash.build(positions, d);
+    ws.hash.pairs(positions, |a, b| exempt.collides(a, b), out);
+}
+
+/// Finds and resolves overlapping marbles at the end of a step. `start` holds
+/// the positions at the start of the step. `dt` [s] is the step length.
+pub fn respond(model: &Model, settings: &MarbleSettings, start: &[Vec3], state: &mut State, _dt: f32, ws: &mut Workspace) -> MarbleStats {
+    let d = 2.0 * settings.radius_m();
+    if !(d > 0.0) {
+        return MarbleStats::default(); // not validated: nothing to do
+    }
+    ws.prepare(model.vertex_count());
+    let mut pairs = std::mem::take(&mut ws.pairs);
+    overlapping_pairs(model, settings, &state.positions, ws, &mut pairs);
+    ws.pairs = pairs;
+    let found = ws.pairs.len() as u32;
+    if found == 0 {
+        return MarbleStats::default();
+    }
+    let exempt = Exempt::new(model, settings);
+    let positions = &mut state.positions;
+    let remaining = match settings.response {
+        MarbleResponse::BackUp { max_iterations } => backup::resolve(&exempt, &model.inv_mass, start, positions, max_iterations, d, ws),
+        MarbleResponse::Separate { iterations } => separate::resolve(&exempt, &model.inv_mass, start, positions, iterations, d, ws),
+    };
+    velocity::apply(settings.velocity, &model.inv_mass, &state.positions, &mut state.velocities, ws);
+    for &v in &ws.moved_list {
+        ws.moved[v as usize] = false;
+    }
+    MarbleStats { overlapping_pairs: found, moved: ws.moved_list.len() as u32, remaining_pairs: remaining }
 }

@@ -237,6 +237,7 @@ impl MarbleSettings {
             })
             .collect();
         self.resolved = Resolved { radius: r, rest_exempt };
+        super::no_overlap_at_start(model, &self)?;
         Ok(self)
     }
 }

@@ -1,0 +1,135 @@
+//! The back-up response: vertices whose marbles overlap go back along their
+//! straight start → end path until no two marbles overlap.
+//!
+//! Each pass takes every overlapping pair and finds the largest fraction β of
+//! the two paths (from the back-up target toward the current position) at
+//! which the pair is still 2r apart — the first root of a quadratic — and
+//! scales each vertex's displacement by the smallest β of its pairs. Scaling
+//! one vertex can make it overlap a third, so the pass repeats on the pairs
+//! touching the vertices just moved (the others cannot have changed). After
+//! `max_iterations` passes, both vertices of every pair still overlapping go
+//! all the way back to their targets, again and again until none is left:
+//! a pair with both ends at their targets does not overlap (the start had no
+//! overlap), so every round sends at least one more vertex back and it ends.
+//!
+//! A pinned vertex cannot move back: its target is its end position. Pairs
+//! that overlap already between their targets ("stuck": the start had an
+//! overlap, a keyframed pin moved into a marble, or the cloth–object response
+//! pushed two vertices together) cannot be resolved by backing up; they are
+//! pushed apart by one separation sweep instead and may remain.
+
+use super::exemption::Exempt;
+use super::separate;
+use super::{MARGIN, Workspace};
+use glam::Vec3;
+
+/// Largest β ∈ [0, 1] with |d0 + β·(d1 − d0)| ≥ `target` on all of [0, β],
+/// where d0 is the pair's separation at the targets (|d0| ≥ target expected)
+/// and d1 the current one.
+pub(crate) fn first_contact(d0: Vec3, d1: Vec3, target: f32) -> f32 {
+    let (d0, d1) = (d0.as_dvec3(), d1.as_dvec3());
+    let delta = d1 - d0;
+    let a = delta.length_squared();
+    let b = d0.dot(delta);
+    let c = d0.length_squared() - (target as f64) * (target as f64);
+    if c <= 0.0 {
+        return 0.0;
+    }
+    if a + 2.0 * b + c >= 0.0 {
+        return 1.0; // still apart at β = 1
+    }
+    // A root in (0, 1) exists and b < 0; this form avoids cancellation.
+    let disc = (b * b - a * c).max(0.0);
+    let beta = c / (-b + disc.sqrt());
+    if beta.is_finite() { beta.clamp(0.0, 1.0) as f32 } else { 0.0 }
+}
+
+/// Resolves `ws.pairs` (the overlapping pairs at `positions`) by backing up.
+/// Returns the number of overlapping pairs left (0 unless pairs were stuck).
+pub(crate) fn resolve(exempt: &Exempt, inv_mass: &[f32], start: &[Vec3], positions: &mut [Vec3], max_iterations: u32, d: f32, ws: &mut Workspace) -> u32 {
+    ws.base.clear();
+    ws.base.extend(start.iter().zip(positions.iter()).zip(inv_mass).map(|((&s, &p), &w)| if w == 0.0 { p } else { s }));
+    let d2 = d * d;
+    let target = d * (1.0 + MARGIN);
+    let keep = |a: u32, b: u32| exempt.collides(a, b);
+    for _ in 0..max_iterations {
+        split_stuck(ws, d2);
+        if ws.pairs.is_empty() {
+            break;
+        }
+        ws.active.clear();
+        for k in 0..ws.pairs.len() {
+            let (i, j) = (ws.pairs[k].0 as usize, ws.pairs[k].1 as usize);
+            let beta = first_contact(ws.base[j] - ws.base[i], positions[j] - positions[i], target);
+            for v in [i, j] {
+                if beta < ws.scale[v] && inv_mass[v] > 0.0 {
+                    if ws.scale[v] == 1.0 {
+                        ws.active.push(v as u32);
+                    }
+                    ws.scale[v] = beta;
+                }
+            }
+        }
+        ws.contacts.extend_from_slice(&ws.pairs);
+        for k in 0..ws.active.len() {
+            let v = ws.active[k] as usize;
+            positions[v] = ws.base[v] + ws.scale[v] * (positions[v] - ws.base[v]);
+            ws.scale[v] = 1.0;
+            mark_moved(ws, v);
+        }
+        ws.hash.build(positions, d);
+        ws.hash.pairs_touching(positions, &ws.active, keep, &mut ws.pairs);
+    }
+    // Cap reached (or 0 passes asked): send still-involved vertices home.
+    loop {
+        split_stuck(ws, d2);
+        if ws.pairs.is_empty() {
+            break;
+        }
+        ws.active.clear();
+        for k in 0..ws.pairs.len() {
+            let (i, j) = ws.pairs[k];
+            for v in [i as usize, j as usize] {
+                if positions[v] != ws.base[v] {
+                    positions[v] = ws.base[v];
+                    ws.active.push(v as u32);
+                    mark_moved(ws, v);
+                }
+            }
+        }
+        ws.contacts.extend_from_slice(&ws.pairs);
+        ws.hash.build(positions, d);
+        ws.hash.pairs_touching(positions, &ws.active, keep, &mut ws.pairs);
+    }
+    if ws.stuck.is_empty() {
+        return 0;
+    }
+    ws.stuck.sort_unstable();
+    ws.stuck.dedup();
+    std::mem::swap(&mut ws.pairs, &mut ws.stuck);
+    separate::sweep(inv_mass, start, positions, d, ws);
+    ws.hash.build(positions, d);
+    ws.hash.pairs(positions, keep, &mut ws.pairs);
+    ws.pairs.len() as u32
+}
+
+/// Moves the pairs of `ws.pairs` that overlap between their back-up targets to `ws.stuck`.
+fn split_stuck(ws: &mut Workspace, d2: f32) {
+    let base = &ws.base;
+    let stuck = &mut ws.stuck;
+    ws.pairs.retain(|&(i, j)| {
+        let is_stuck = (base[j as usize] - base[i as usize]).length_squared() < d2;
+        if is_stuck {
+            stuck.push((i, j));
+        }
+        !is_stuck
+    });
+}
+
+#[inline]
+pub(crate) fn mark_moved(ws: &mut Workspace, v: usize) {
+    if !ws.moved[v] {
+        ws.moved[v] = true;
+        ws.moved_list.push(v as u32);
+    }
+}

@@ -1,0 +1,64 @@
+//! The notes' second demonstration, built in Rust: a flat square cloth held by
+//! two vertices in its middle falls under gravity. With marbles (back-up
+//! response) no two non-exempt marbles ever overlap after a step and the cloth
+//! ends without self-intersections; without them it passes through itself.
+
+use drape::intersect::count_self_intersections;
+use drape::self_collision::spatial_hash::brute_force_pairs;
+use drape::self_collision::{self as sc, MarbleSettings};
+use drape::*;
+
+const N: u32 = 24;
+const DT: f32 = 1.0 / 2000.0;
+const SECONDS: f32 = 3.0;
+
+fn pinned_middle(marbles: Option<MarbleSettings>) -> Model {
+    let pins = vec![PinSpec::fixed(PinSelector::GridCoords(vec![[N / 2 - N / 8, N / 2], [N / 2 + N / 8, N / 2]]))];
+    let cloth = ClothSpec::grid(GridSpec::new(1.0, 1.0, N, N)).with_pins(pins);
+    ModelBuilder::new().cloth(cloth).self_collision(marbles).build().unwrap()
+}
+
+/// Runs 3 s; calls `each_step` after every step.
+fn run(model: &Model, mut each_step: impl FnMut(&State, &StepReport)) -> State {
+    let mut state = State::new(model);
+    let mut solver = Solver::new(model, SolverSettings::default());
+    let steps = (SECONDS / DT).round() as u32;
+    for _ in 0..steps {
+        let report = solver.step(model, &mut state, DT).unwrap();
+        each_step(&state, &report);
+    }
+    state
+}
+
+#[test]
+fn marbles_keep_the_falling_cloth_from_passing_through_itself() {
+    let with = pinned_middle(Some(MarbleSettings::default()));
+    let settings = with.self_collision.clone().unwrap();
+    let d = 2.0 * settings.radius_m();
+    let (mut ws, mut pairs) = (sc::Workspace::default(), Vec::new());
+    let (mut step, mut contacts, mut moved) = (0u32, 0u64, 0u64);
+    let end = run(&with, |state, report| {
+        sc::overlapping_pairs(&with, &settings, &state.positions, &mut ws, &mut pairs);
+        assert!(pairs.is_empty(), "step {step}: {} overlapping marble pairs, first {:?}", pairs.len(), pairs[0]);
+        assert_eq!(report.marbles.remaining_pairs, 0, "step {step}");
+        // The hash is checked against brute force elsewhere; here an
+        // independent O(n²) look now and then.
+        if step % 500 == 0 {
+            let brute = brute_force_pairs(&state.positions, d, |a, b| !sc::is_exempt(&with, &settings, a, b));
+            assert!(brute.is_empty(), "step {step}: brute force finds {} overlaps", brute.len());
+        }
+        contacts += report.marbles.overlapping_pairs as u64;
+        moved += report.marbles.moved as u64;
+        step += 1;
+    });
+    let crossings_with = count_self_intersections(&end.positions, &with.triangles);
+
+    let without = pinned_middle(None);
+    let free = run(&without, |_, _| {});
+    let crossings_without = count_self_intersections(&free.positions, &without.triangles);
+    println!("pinned-middle {N}x{N}, {SECONDS} s: intersecting triangle pairs with marbles {crossings_with}, without {crossings_without}; contacts {contacts}, vertex moves {moved}");
+    // The marbles must actually have worked: the cloth touched itself.
+    assert!(contacts > 0 && moved > 0, "no marble contact at all: the test would prove nothing");
+    assert_eq!(crossings_with, 0);
+    assert!(crossings_without > 0, "without marbles the cloth should pass through itself");
+}
