@@ -151,9 +151,19 @@ impl VelocityResponse {
     }
 }
 
-/// Marble self-collision parameters. Build with `MarbleSettings::default()`
-/// and assign the public fields; the model validates them and resolves the
-/// radius in metres ([`MarbleSettings::radius_m`]).
+/// Marble self-collision parameters. Start from `MarbleSettings::default()`
+/// and assign the public fields or chain the `with_*` methods (a private
+/// field keeps what validation derives, so the struct-literal form is not
+/// available); the model validates them and resolves the radius in metres
+/// ([`MarbleSettings::radius_m`]).
+///
+/// ```
+/// use drape::self_collision::{MarbleRadius, MarbleResponse, MarbleSettings};
+/// let s = MarbleSettings::default()
+///     .with_radius(MarbleRadius::Absolute(0.01))
+///     .with_response(MarbleResponse::Separate { iterations: 2 });
+/// assert_eq!(s.radius, MarbleRadius::Absolute(0.01));
+/// ```
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct MarbleSettings {
     /// Marble radius. Default `RelativeToEdge(0.6)` (see [`MarbleRadius`]).
@@ -181,6 +191,23 @@ pub(crate) struct Resolved {
 const MAX_ITERATIONS: u32 = 1000;
 
 impl MarbleSettings {
+    pub fn with_radius(mut self, radius: MarbleRadius) -> Self {
+        self.radius = radius;
+        self
+    }
+    pub fn with_exemption(mut self, exemption: Exemption) -> Self {
+        self.exemption = exemption;
+        self
+    }
+    pub fn with_response(mut self, response: MarbleResponse) -> Self {
+        self.response = response;
+        self
+    }
+    pub fn with_velocity(mut self, velocity: VelocityResponse) -> Self {
+        self.velocity = velocity;
+        self
+    }
+
     /// Marble radius in metres, resolved against the model by validation
     /// (0 for settings that have not been through [`MarbleSettings::validated`]).
     pub fn radius_m(&self) -> f32 {
