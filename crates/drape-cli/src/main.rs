@@ -1,1 +1,90 @@
-fn main() {}
+//! `drape`: runs cloth scenes and writes animation caches.
+//!
+//! Exit codes: 0 success, 2 bad input (arguments, scene, mesh, output
+//! folder), 1 a simulation that failed (the blow-up guard stopped it) or
+//! output that could not be written mid-run; in both failure cases the
+//! files the run wrote are removed.
+
+mod builtin;
+mod init;
+mod progress;
+mod run;
+mod scene_arg;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Mass-spring cloth simulator: runs a scene file (or a built-in scene) and
+/// writes the animation as OBJ or PLY frames or one GLB.
+#[derive(Parser)]
+#[command(name = "drape", version, propagate_version = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Simulate a scene and write its frames.
+    ///
+    /// Frame 0 is the initial state; frames 1..=N follow at the scene's
+    /// frame rate, each computed in `substeps` solver steps. Progress goes to
+    /// stderr (a bar on a terminal, plain lines otherwise), a summary to
+    /// stdout. Nothing is written unless the scene is valid and the output
+    /// folder writable; if the simulation blows up, the files already written
+    /// are removed and the exit code is 1.
+    Run(run::RunArgs),
+    /// List the built-in scenes with a one-line description.
+    Scenes,
+    /// Write a built-in scene as an editable TOML file (and any mesh it uses).
+    Init {
+        /// Name of the built-in scene (see `drape scenes`).
+        name: String,
+        /// Where to write it: a file path, or an existing folder to write
+        /// NAME.toml into. Default: NAME.toml in the current folder.
+        path: Option<PathBuf>,
+        /// Overwrite existing files.
+        #[arg(long)]
+        force: bool,
+    },
+}
+
+/// How a command failed, which sets the exit code.
+pub enum Failure {
+    /// Bad arguments, scene, mesh or output folder: exit code 2.
+    Input(anyhow::Error),
+    /// The simulation (or writing its output) failed: exit code 1.
+    Run(anyhow::Error),
+}
+
+impl Failure {
+    pub fn input(e: impl Into<anyhow::Error>) -> Failure {
+        Failure::Input(e.into())
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Run(args) => run::run(args),
+        Command::Scenes => {
+            for b in builtin::BUILTINS {
+                println!("{:<24} {}", b.name, b.description());
+            }
+            Ok(())
+        }
+        Command::Init { name, path, force } => init::init(&name, path, force),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Input(e)) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Run(e)) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(1)
+        }
+    }
+}

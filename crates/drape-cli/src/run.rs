@@ -1,0 +1,120 @@
+//! `drape run`: load, check the output folder, simulate, export, summarise.
+
+use crate::Failure;
+use crate::progress::{FrameStatus, Progress};
+use crate::scene_arg;
+use anyhow::{Context, anyhow};
+use clap::Args;
+use clap::builder::{PossibleValuesParser, TypedValueParser};
+use drape::{Solver, State};
+use drape_io::export::{self, Format, Layout};
+use drape_io::{OutputDir, Scene};
+use std::path::PathBuf;
+use std::time::Instant;
+
+#[derive(Args)]
+pub struct RunArgs {
+    /// A scene file (TOML, see scenes/README.md), or the name of a built-in
+    /// scene (see `drape scenes`). An existing file wins over a built-in name.
+    pub scene: String,
+    /// Number of frames to simulate after the initial one, overriding the
+    /// scene's `[simulation] frames`. Frames 0..=N are written.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub frames: Option<u32>,
+    /// Output folder, overriding the scene's `[output] dir`; default
+    /// out/SCENE-NAME. Created if missing; files of the same names are replaced.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Output format, overriding the scene's `[output] format` (default obj):
+    /// obj = frame_0000.obj ... with normals; ply = frame_0000.ply ... binary
+    /// with normals; glb = one animation.glb with a morph target per frame.
+    #[arg(long, value_name = "FORMAT", value_parser = PossibleValuesParser::new(["obj", "ply", "glb"]).map(|s| s.parse::<Format>().expect("one of the possible values")))]
+    pub format: Option<Format>,
+    /// Worker threads of the solver (default: one per CPU core). The results
+    /// are bit-identical whatever the number.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub threads: Option<u32>,
+    /// Print nothing but errors (no progress, no summary).
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+/// What the summary reports, gathered over the run.
+struct Totals {
+    steps: u64,
+    /// Largest structural strain of any frame (dimensionless).
+    max_strain: f32,
+    /// Total and kinetic energy at the end [J].
+    energy: f64,
+    kinetic: f64,
+}
+
+pub fn run(args: RunArgs) -> Result<(), Failure> {
+    let mut scene = scene_arg::load(&args.scene).map_err(Failure::Input)?;
+    if let Some(n) = args.frames {
+        scene.timing.frames = n;
+    }
+    let format = args.format.unwrap_or(scene.format);
+    let dir = args.out.clone().or_else(|| scene.output_dir.clone()).unwrap_or_else(|| PathBuf::from("out").join(&scene.name));
+    if let Some(n) = args.threads {
+        rayon::ThreadPoolBuilder::new().num_threads(n as usize).build_global().context("cannot start the worker threads").map_err(Failure::Input)?;
+    }
+    // Nothing is written before the scene and the folder are known to be good.
+    let mut out = OutputDir::prepare(&dir).map_err(Failure::input)?;
+    let start = Instant::now();
+    match simulate(&scene, format, &mut out, args.quiet) {
+        Ok(totals) => {
+            if !args.quiet {
+                summary(&scene, format, &out, &totals, start.elapsed().as_secs_f64());
+            }
+            Ok(())
+        }
+        Err(e) => {
+            out.abort();
+            Err(Failure::Run(e))
+        }
+    }
+}
+
+fn simulate(scene: &Scene, format: Format, out: &mut OutputDir, quiet: bool) -> anyhow::Result<Totals> {
+    let model = &scene.model;
+    let t = scene.timing;
+    let mut exporter = export::exporter(format, Layout::of(model), t.fps);
+    let mut state = State::new(model);
+    let mut solver = Solver::new(model, scene.solver);
+    exporter.frame(out, 0, 0.0, &state.positions)?;
+    let progress = Progress::new(t.frames as u64, quiet);
+    let mut totals = Totals { steps: 0, max_strain: state.max_strain(model), energy: 0.0, kinetic: 0.0 };
+    for frame in 1..=t.frames as usize {
+        let result = solver.frame(model, &mut state, t.frame_dt(), t.substeps);
+        if let Err(e) = result {
+            progress.finish();
+            return Err(anyhow!(e));
+        }
+        totals.steps = state.step;
+        totals.max_strain = totals.max_strain.max(state.max_strain(model));
+        exporter.frame(out, frame, state.time, &state.positions)?;
+        progress.frame(&FrameStatus { frame: frame as u64, time: state.time, steps: state.step, detail: String::new() });
+    }
+    progress.finish();
+    exporter.finish(out)?;
+    totals.energy = state.total_energy(model);
+    totals.kinetic = state.kinetic_energy(model);
+    Ok(totals)
+}
+
+fn summary(scene: &Scene, format: Format, out: &OutputDir, t: &Totals, wall: f64) {
+    let timing = scene.timing;
+    println!(
+        "{}: {} frames, {:.3} s simulated in {} steps of {:.4} ms ({})",
+        scene.name,
+        timing.frames,
+        timing.frames as f64 / timing.fps as f64,
+        t.steps,
+        timing.dt() as f64 * 1e3,
+        scene.solver.integrator.name()
+    );
+    println!("wall time {:.2} s, {:.0} steps/s", wall, t.steps as f64 / wall.max(1e-9));
+    println!("max strain {:.2} %, energy at the end {:.6} J (kinetic {:.6} J)", t.max_strain * 100.0, t.energy, t.kinetic);
+    println!("wrote {} {} file(s) to {}", out.written().len(), format.name().to_uppercase(), out.path().display());
+}

@@ -1,0 +1,82 @@
+//! Errors of this crate. Each one prints as a single line that starts with
+//! the place it refers to (`file:line:column:` or `file:line:`), then the
+//! field path when there is one, then what was expected.
+
+use std::fmt;
+use thiserror::Error;
+
+/// A place in a text file: 1-based line and, where known, 1-based column
+/// (counted in characters).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Location {
+    pub file: String,
+    pub line: usize,
+    pub column: Option<usize>,
+}
+
+impl fmt::Display for Location {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.column {
+            Some(c) => write!(f, "{}:{}:{}", self.file, self.line, c),
+            None => write!(f, "{}:{}", self.file, self.line),
+        }
+    }
+}
+
+/// A mesh (OBJ) file that cannot be used.
+#[derive(Debug, Error)]
+pub enum MeshError {
+    #[error("{file}: cannot read the mesh file: {source}")]
+    Read { file: String, source: std::io::Error },
+    /// Something wrong at a line of the file (or at its end, for a file
+    /// that lacks something).
+    #[error("{location}: {message}")]
+    Invalid { location: Location, message: String },
+}
+
+/// A scene that cannot be loaded.
+#[derive(Debug, Error)]
+pub enum SceneError {
+    #[error("{file}: cannot read the scene file: {source}")]
+    Read { file: String, source: std::io::Error },
+    /// A syntax error, a wrong type, an unknown field or a value out of range.
+    #[error("{}", invalid_line(location, field, message))]
+    Invalid { location: Location, field: String, message: String },
+    /// A file the scene refers to (a mesh) is wrong; `location` is where the
+    /// scene names it.
+    #[error("{error} (the mesh of {field} at {location})")]
+    Mesh { location: Location, field: String, error: Box<MeshError> },
+}
+
+fn invalid_line(location: &Location, field: &str, message: &str) -> String {
+    if field.is_empty() { format!("{location}: {message}") } else { format!("{location}: {field}: {message}") }
+}
+
+impl SceneError {
+    /// The field path the error refers to (empty when it is not about a field).
+    pub fn field(&self) -> &str {
+        match self {
+            SceneError::Read { .. } => "",
+            SceneError::Invalid { field, .. } | SceneError::Mesh { field, .. } => field,
+        }
+    }
+}
+
+/// Writing the output failed.
+#[derive(Debug, Error)]
+pub enum ExportError {
+    #[error("{path}: {what}: {source}")]
+    Io { path: String, what: &'static str, source: std::io::Error },
+    /// A value that no file may hold (NaN or infinity); the guard should have
+    /// stopped the simulation before this.
+    #[error("frame {frame}: vertex {vertex} has a non-finite position; nothing was written for this frame")]
+    NonFinite { frame: usize, vertex: usize },
+    #[error("{0}")]
+    Format(String),
+}
+
+impl ExportError {
+    pub(crate) fn io(path: &std::path::Path, what: &'static str, source: std::io::Error) -> Self {
+        ExportError::Io { path: path.display().to_string(), what, source }
+    }
+}
