@@ -27,6 +27,7 @@ pub mod integrate;
 pub mod intersect;
 pub mod model;
 mod parallel;
+mod simd;
 pub mod self_collision;
 pub mod solver;
 pub mod state;

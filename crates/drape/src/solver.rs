@@ -10,6 +10,9 @@ use crate::self_collision::{self, MarbleStats};
 use crate::state::State;
 use glam::Vec3;
 
+/// Steps between two checks of the stretch limit.
+const STRETCH_CHECK_INTERVAL: u64 = 8;
+
 /// How the solver steps. Physical parameters live in the [`Model`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolverSettings {
@@ -76,8 +79,7 @@ impl Solver {
             return Err(StepError::InvalidTimeStep(dt));
         }
         let t0 = state.time;
-        self.start.copy_from_slice(&state.positions);
-        integrate::advance(self.settings.integrator, model, state, dt, &mut self.integrator);
+        integrate::advance(self.settings.integrator, model, state, dt, &mut self.integrator, &mut self.start);
         let t1 = t0 + dt as f64;
         let passes = self.settings.collision_passes;
         let mut report = StepReport {
@@ -95,7 +97,10 @@ impl Solver {
         state.time = t1;
         let step = state.step;
         state.step += 1;
-        self.guard(model, state, step)?;
+        // Runaway stretch persists, so it is enough to look every few steps
+        // (and at the end of every frame); non-finite values are looked for
+        // after every step.
+        self.guard(model, state, step, step % STRETCH_CHECK_INTERVAL == 0)?;
         Ok(report)
     }
 
@@ -107,19 +112,25 @@ impl Solver {
             let r = self.step(model, state, dt)?;
             total.merge(&r);
         }
+        self.guard(model, state, state.step - 1, true)?;
         Ok(total)
     }
 
     /// The blow-up guard: every value finite, no spring past the stretch limit.
-    fn guard(&self, model: &Model, state: &State, step: u64) -> Result<(), StepError> {
+    fn guard(&self, model: &Model, state: &State, step: u64, stretch: bool) -> Result<(), StepError> {
         let fail = |vertex: usize, cause: String| StepError::BlowUp { step, time: state.time, vertex: vertex as u32, cause, hint: BLOWUP_HINT };
-        for (i, (x, v)) in state.positions.iter().zip(&state.velocities).enumerate() {
-            if !x.is_finite() {
-                return Err(fail(i, format!("non-finite position {x}")));
+        if !all_finite(&state.positions) || !all_finite(&state.velocities) {
+            for (i, (x, v)) in state.positions.iter().zip(&state.velocities).enumerate() {
+                if !x.is_finite() {
+                    return Err(fail(i, format!("non-finite position {x}")));
+                }
+                if !v.is_finite() {
+                    return Err(fail(i, format!("non-finite velocity {v}")));
+                }
             }
-            if !v.is_finite() {
-                return Err(fail(i, format!("non-finite velocity {v}")));
-            }
+        }
+        if !stretch {
+            return Ok(());
         }
         let (ratio, s) = model.springs.max_stretch(&state.positions);
         if ratio > self.settings.max_stretch {
@@ -130,4 +141,19 @@ impl Solver {
         }
         Ok(())
     }
+}
+
+/// True when no component is NaN or infinite: a branch-free pass over the
+/// raw floats, cheap enough for every step.
+fn all_finite(values: &[Vec3]) -> bool {
+    finite_floats(bytemuck::cast_slice(values))
+}
+
+crate::simd::multiversion! {
+    fn finite_floats(flat: &[f32]) -> bool => finite_floats_body
+}
+
+#[inline(always)]
+fn finite_floats_body(flat: &[f32]) -> bool {
+    flat.chunks(1024).all(|c| c.iter().fold(true, |ok, x| ok & x.is_finite()))
 }

@@ -1,43 +1,162 @@
 //! Forces on every vertex: gravity, air drag and wind, springs with dashpots,
 //! and the optional per-triangle aerodynamic force.
+//!
+//! Spring forces are gathered per vertex in a fixed order. Grid cloths go
+//! through the vectorised, banded [`stencil`], other meshes through the
+//! general [`springs::gather`]; both give the same bits. What becomes of a
+//! vertex's total force is up to a [`Store`]: write it out, or advance the
+//! vertex right away (the fused symplectic Euler step).
 
 mod aero;
-mod springs;
+pub mod springs;
+pub mod stencil;
+mod store;
 
-use crate::model::Model;
+use crate::model::{GridStencil, Model};
 use crate::parallel;
 use glam::Vec3;
+use std::ops::Range;
+use stencil::{BandScratch, LANES, Lane};
+pub(crate) use store::{ForceStore, Store, SymplecticStore};
 
 /// Scratch buffers of the force evaluation.
 #[derive(Debug, Clone, Default)]
 pub struct ForceScratch {
     triangle_force: Vec<Vec3>,
+    /// One buffer set per band of each grid cloth.
+    bands: Vec<Vec<BandScratch>>,
 }
 
-/// Vertices per parallel work item: large enough that scheduling costs little.
-const CHUNK: usize = 1024;
+/// Vertices per parallel work item of the general gather.
+const CHUNK: usize = 2048;
+
+/// How the spring forces are evaluated; `Auto` uses the stencil where it applies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SpringPath {
+    #[default]
+    Auto,
+    /// The general gather for every vertex (the stencil's oracle).
+    GatherOnly,
+}
 
 /// Writes the total force [N] on each vertex into `out`.
 pub fn compute(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScratch, out: &mut [Vec3]) {
+    compute_with(model, x, v, scratch, out, SpringPath::Auto)
+}
+
+/// [`compute`] with a choice of spring path.
+pub fn compute_with(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScratch, out: &mut [Vec3], path: SpringPath) {
+    // `()` is zero-sized: this vector allocates nothing.
+    let mut none = vec![(); out.len()];
+    run(model, x, v, scratch, path, &ForceStore, out, &mut none);
+}
+
+/// One fused symplectic Euler step: each vertex's new position and velocity
+/// [m, m/s] go to `x_out`, `v_out` as soon as its force is known.
+pub(crate) fn symplectic_step(model: &Model, x: &[Vec3], v: &[Vec3], dt: f32, scratch: &mut ForceScratch, x_out: &mut [Vec3], v_out: &mut [Vec3]) {
+    let store = SymplecticStore { dt, inv_mass: &model.inv_mass };
+    run(model, x, v, scratch, SpringPath::Auto, &store, x_out, v_out);
+}
+
+/// What every work item reads.
+pub(crate) struct Context<'a> {
+    pub model: &'a Model,
+    pub x: &'a [Vec3],
+    pub v: &'a [Vec3],
+    triangle_force: Option<&'a [Vec3]>,
+}
+
+impl Context<'_> {
+    /// Total force on vertex i given its spring force: gravity, drag relative
+    /// to the wind, springs, aerodynamics [N].
+    #[inline(always)]
+    fn total(&self, i: usize, spring: Vec3) -> Vec3 {
+        let fp = &self.model.forces;
+        let m = self.model.mass[i];
+        let mut f = m * fp.gravity - (m * fp.drag) * (self.v[i] - fp.wind);
+        f += spring;
+        self.add_aero(i, &mut f);
+        f
+    }
+
+    /// [`Self::total`] for a block of lanes starting at vertex `g0`, in the same order.
+    #[inline(always)]
+    fn total_lanes(&self, g0: usize, lanes: Range<usize>, spring: &[Lane; 3], v: [&Lane; 3]) -> [Lane; 3] {
+        let fp = &self.model.forces;
+        let m = &self.model.mass[g0..g0 + LANES];
+        let (g, w, drag) = (fp.gravity.to_array(), fp.wind.to_array(), fp.drag);
+        let mut f = [[0.0f32; LANES]; 3];
+        for c in 0..3 {
+            for l in 0..LANES {
+                let mut t = m[l] * g[c] - (m[l] * drag) * (v[c][l] - w[c]);
+                t += spring[c][l];
+                f[c][l] = t;
+            }
+        }
+        if self.triangle_force.is_some() {
+            for l in lanes {
+                let mut fl = Vec3::new(f[0][l], f[1][l], f[2][l]);
+                self.add_aero(g0 + l, &mut fl);
+                (f[0][l], f[1][l], f[2][l]) = (fl.x, fl.y, fl.z);
+            }
+        }
+        f
+    }
+
+    #[inline(always)]
+    fn add_aero(&self, i: usize, f: &mut Vec3) {
+        if let Some(tf) = self.triangle_force {
+            for &t in self.model.vertex_triangles.row(i) {
+                *f += tf[t as usize];
+            }
+        }
+    }
+}
+
+/// Rows per band of an `ny`-row grid: about two bands per thread.
+fn band_rows(ny: usize) -> usize {
+    ny.div_ceil(2 * parallel::threads()).max(1)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScratch, path: SpringPath, store: &S, a: &mut [S::A], b: &mut [S::B]) {
     let fp = &model.forces;
     let aero = fp.aero_coefficient > 0.0 && fp.air_density > 0.0;
     if aero {
         scratch.triangle_force.resize(model.triangles.len(), Vec3::ZERO);
         aero::triangle_forces(model, x, v, &mut scratch.triangle_force);
     }
-    let tri_force = &scratch.triangle_force;
-    parallel::for_each_chunk(out, CHUNK, |start, chunk| {
-        for (k, f) in chunk.iter_mut().enumerate() {
-            let i = start + k;
-            let m = model.mass[i];
-            let mut fi = m * fp.gravity - (m * fp.drag) * (v[i] - fp.wind);
-            fi += springs::gather(&model.gather, x, v, i);
-            if aero {
-                for &t in model.vertex_triangles.row(i) {
-                    fi += tri_force[t as usize];
-                }
-            }
-            *f = fi;
+    let stencils: &[GridStencil] = if path == SpringPath::Auto { &model.grid_stencils } else { &[] };
+    scratch.bands.resize_with(stencils.len(), Vec::new);
+    let ctx = Context { model, x, v, triangle_force: if aero { Some(&scratch.triangle_force) } else { None } };
+    // Vertices in order: each grid cloth banded, everything between gathered.
+    let (mut a, mut b) = (a, b);
+    let mut next = 0usize;
+    for (st, bands) in stencils.iter().zip(scratch.bands.iter_mut()) {
+        let (base, n, nx, ny) = (st.base as usize, (st.nx * st.ny) as usize, st.nx as usize, st.ny as usize);
+        let (ga, ra) = std::mem::take(&mut a).split_at_mut(base - next);
+        let (gb, rb) = std::mem::take(&mut b).split_at_mut(base - next);
+        gather_range(&ctx, store, ga, gb, next);
+        let (ca, ra) = ra.split_at_mut(n);
+        let (cb, rb) = rb.split_at_mut(n);
+        let rows = band_rows(ny);
+        bands.resize_with(ny.div_ceil(rows), BandScratch::default);
+        parallel::for_each_chunk2_with(ca, cb, rows * nx, bands, |k, oa, ob, sc| {
+            let band = k * rows..((k + 1) * rows).min(ny);
+            stencil::band(&ctx, st, band, sc, store, (oa, ob, base + k * rows * nx));
+        });
+        (a, b, next) = (ra, rb, base + n);
+    }
+    gather_range(&ctx, store, a, b, next);
+}
+
+/// The general gather for the vertices whose outputs are `a`, `b`, from global vertex `start`.
+fn gather_range<S: Store>(ctx: &Context, store: &S, a: &mut [S::A], b: &mut [S::B], start: usize) {
+    parallel::for_each_chunk2(a, b, CHUNK, |offset, ca, cb| {
+        let first = start + offset;
+        for i in first..first + ca.len() {
+            let f = ctx.total(i, springs::gather(&ctx.model.gather, ctx.x, ctx.v, i));
+            store.one(ca, cb, first, i, f, ctx.x[i], ctx.v[i]);
         }
     });
 }

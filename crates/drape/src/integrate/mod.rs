@@ -66,6 +66,7 @@ pub struct IntegratorScratch {
     pub(crate) dx: Vec<Vec3>,
     pub(crate) dv: Vec<Vec3>,
     pub(crate) pins: Vec<(u32, Vec3)>,
+    pub(crate) v_next: Vec<Vec3>,
 }
 
 impl IntegratorScratch {
@@ -79,6 +80,7 @@ impl IntegratorScratch {
             dx: vec![Vec3::ZERO; extra],
             dv: vec![Vec3::ZERO; extra],
             pins: Vec::new(),
+            v_next: if integrator == Integrator::SymplecticEuler { vec![Vec3::ZERO; n] } else { Vec::new() },
         }
     }
 }
@@ -86,16 +88,23 @@ impl IntegratorScratch {
 /// Advances `state` by `dt` (positions, velocities; not the time or step
 /// counter, which the solver owns). Pinned vertices end at their group's
 /// position at t + dt with the group's mean velocity over the step.
-pub fn advance(integrator: Integrator, model: &Model, state: &mut State, dt: f32, s: &mut IntegratorScratch) {
+///
+/// `start` receives the start-of-step positions.
+pub fn advance(integrator: Integrator, model: &Model, state: &mut State, dt: f32, s: &mut IntegratorScratch, start: &mut Vec<Vec3>) {
     let t0 = state.time;
     let t1 = t0 + dt as f64;
     // Pinned velocities over the step are known in advance; the dashpots of
     // springs touching pins see them at every stage.
     let mut targets = std::mem::take(&mut s.pins);
     pin_targets(model, t0, t1, &mut state.velocities, &mut targets);
+    if integrator == Integrator::SymplecticEuler {
+        symplectic_euler::step(model, state, dt, s, start);
+    } else {
+        start.copy_from_slice(&state.positions);
+    }
     match integrator {
         Integrator::ExplicitEuler => explicit_euler::step(model, state, dt, s),
-        Integrator::SymplecticEuler => symplectic_euler::step(model, state, dt, s),
+        Integrator::SymplecticEuler => {}
         Integrator::PositionVerlet => position_verlet::step(model, state, dt, s),
         Integrator::Rk4 => rk4::step(model, state, dt, s),
     }

@@ -1,12 +1,18 @@
-use super::{accelerations, IntegratorScratch};
+use super::IntegratorScratch;
+use crate::forces;
 use crate::model::Model;
 use crate::state::State;
+use glam::Vec3;
 
-/// v' = v + a(x, v)·dt, x' = x + v'·dt.
-pub fn step(model: &Model, state: &mut State, dt: f32, s: &mut IntegratorScratch) {
-    accelerations(model, &state.positions, &state.velocities, s);
-    for ((x, v), a) in state.positions.iter_mut().zip(state.velocities.iter_mut()).zip(&s.force) {
-        *v += *a * dt;
-        *x += *v * dt;
-    }
+/// v' = v + a(x, v)·dt, x' = x + v'·dt, each vertex advanced as soon as its
+/// force is known. The new state is written into `start` and the scratch
+/// velocity buffer, then swapped in, so `start` ends up holding the
+/// start-of-step positions without a copy.
+pub fn step(model: &Model, state: &mut State, dt: f32, s: &mut IntegratorScratch, start: &mut Vec<Vec3>) {
+    let n = state.positions.len();
+    start.resize(n, Vec3::ZERO);
+    s.v_next.resize(n, Vec3::ZERO);
+    forces::symplectic_step(model, &state.positions, &state.velocities, dt, &mut s.forces, start, &mut s.v_next);
+    std::mem::swap(&mut state.positions, start);
+    std::mem::swap(&mut state.velocities, &mut s.v_next);
 }

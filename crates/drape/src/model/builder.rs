@@ -55,6 +55,7 @@ impl ModelBuilder {
             inv_mass: Vec::new(),
             springs: Springs::default(),
             gather: SpringGather::default(),
+            grid_stencils: Vec::new(),
             vertex_triangles: Csr::default(),
             pins: Vec::new(),
             forces: self.forces,
@@ -214,6 +215,7 @@ fn add_cloth(m: &mut Model, spec: &ClothSpec, f: &str) -> Result<(), ModelError>
         weight_sum[k as usize] += weight(a, b) as f64;
     }
     let base = m.rest_positions.len() as u32;
+    let first_spring = m.springs.len();
     for &(a, b, kind) in &pairs {
         let rest = (positions[a as usize] - positions[b as usize]).length();
         if !(rest > 1e-9) {
@@ -234,6 +236,12 @@ fn add_cloth(m: &mut Model, spec: &ClothSpec, f: &str) -> Result<(), ModelError>
         let mu = ma * mb / (ma + mb);
         let c = 2.0 * zeta * (k * mu).sqrt();
         m.springs.push(base + a, base + b, rest, k, c, kind);
+    }
+    if let Some((nx, ny)) = grid {
+        let springs = first_spring..m.springs.len();
+        if let Some(st) = super::GridStencil::build(&m.springs, springs, base..base + nv, nx, ny) {
+            m.grid_stencils.push(st);
+        }
     }
     if !finite3(spec.initial_velocity) {
         return Err(ModelError::param(format!("{f}.velocity"), "a finite velocity in m/s", spec.initial_velocity));

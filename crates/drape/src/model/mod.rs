@@ -2,12 +2,14 @@
 //! stepping — rest shape, topology, springs, masses, pins, forces, colliders.
 
 mod builder;
+mod grid_stencil;
 mod mass;
 mod pins;
 mod spec;
 mod springs;
 
 pub use builder::ModelBuilder;
+pub use grid_stencil::GridStencil;
 pub use pins::PinGroup;
 pub use spec::*;
 pub use springs::{SpringGather, Springs};
@@ -54,6 +56,9 @@ pub struct Model {
     /// The same springs seen from each vertex (each spring twice), for a
     /// race-free, fixed-order gather of spring forces.
     pub gather: SpringGather,
+    /// Grid cloths' springs laid out for the vectorised stencil (same values
+    /// as `gather`); one per grid cloth of at least 5 × 5 vertices.
+    pub grid_stencils: Vec<GridStencil>,
     /// For each vertex, the triangles that use it.
     pub vertex_triangles: Csr,
     /// Pin groups; their vertices have `inv_mass == 0`.

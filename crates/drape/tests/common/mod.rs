@@ -29,6 +29,7 @@ pub fn two_mass_spring(k: f32, m1: f32, m2: f32, rest: f32, stretch: f32) -> Mod
         inv_mass: vec![1.0 / m1, 1.0 / m2],
         springs,
         gather,
+        grid_stencils: vec![],
         vertex_triangles: Csr::from_pairs(2, std::iter::empty()),
         pins: vec![],
         forces: no_forces(),

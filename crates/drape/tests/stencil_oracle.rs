@@ -1,0 +1,78 @@
+//! The vectorised grid stencil gives exactly the bits of the general gather.
+
+use drape::forces::{compute_with, ForceScratch, SpringPath};
+use drape::*;
+
+fn perturbed(model: &Model, seed: u32) -> (Vec<Vec3>, Vec<Vec3>) {
+    // A small deterministic hash for pseudo-random offsets.
+    let mut h = seed.wrapping_mul(0x9E37_79B9) | 1;
+    let mut r = move || {
+        h ^= h << 13;
+        h ^= h >> 17;
+        h ^= h << 5;
+        (h as f32 / u32::MAX as f32) - 0.5
+    };
+    let x = model.rest_positions.iter().map(|p| *p + 0.01 * Vec3::new(r(), r(), r())).collect();
+    let v = model.rest_positions.iter().map(|_| Vec3::new(r(), r(), r())).collect();
+    (x, v)
+}
+
+#[test]
+fn grid_stencil_matches_the_gather_bit_for_bit() {
+    for (nx, ny, modulus) in [(37u32, 23u32, true), (64, 64, false), (5, 9, true), (21, 40, false), (5, 5, true), (6, 40, false), (130, 7, true)] {
+      for threads in [1usize, 2, 3] {
+       let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+       pool.install(|| {
+        let mut spec = ClothSpec::grid(GridSpec::new(1.0, 0.8, nx, ny));
+        if !modulus {
+            spec.stiffness = StiffnessSet { structural: Stiffness::PerSpring(1000.0), shear: Stiffness::PerSpring(900.0), bend: Stiffness::PerSpring(250.0) };
+        }
+        spec.pins = vec![PinSpec::fixed(PinSelector::Corners(vec![Corner::I0J0]))];
+        let mesh = ClothSpec::mesh(vec![Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::ONE], vec![[0, 1, 2], [1, 3, 2]]);
+        let model = ModelBuilder::new().cloth(mesh).cloth(spec.clone()).cloth(spec).build().unwrap();
+        assert_eq!(model.grid_stencils.len(), 2, "{nx}x{ny}: both grids get a stencil");
+        let (x, v) = perturbed(&model, nx * 1000 + ny);
+        let n = model.vertex_count();
+        let (mut a, mut b) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
+        compute_with(&model, &x, &v, &mut ForceScratch::default(), &mut a, SpringPath::Auto);
+        compute_with(&model, &x, &v, &mut ForceScratch::default(), &mut b, SpringPath::GatherOnly);
+        assert!(a.iter().any(|f| f.length() > 1.0), "springs should be loaded");
+        for i in 0..n {
+            assert_eq!(a[i].to_array().map(f32::to_bits), b[i].to_array().map(f32::to_bits), "{nx}x{ny}, {threads} threads: vertex {i}: {} vs {}", a[i], b[i]);
+        }
+       });
+      }
+    }
+}
+
+/// The fused symplectic Euler step equals forces from the gather followed by
+/// the textbook update, bit for bit.
+#[test]
+fn fused_symplectic_step_matches_the_reference_update() {
+    let spec = ClothSpec::grid(GridSpec::new(1.0, 1.0, 33, 29)).with_pins(vec![PinSpec::fixed(PinSelector::Corners(vec![Corner::I0J0, Corner::INJ0]))]);
+    let model = ModelBuilder::new().cloth(spec).build().unwrap();
+    let (x, v) = perturbed(&model, 7);
+    let mut state = State::new(&model);
+    state.positions = x.clone();
+    state.velocities = v.clone();
+    for p in &model.pins {
+        for &i in &p.vertices {
+            state.velocities[i as usize] = Vec3::ZERO;
+        }
+    }
+    let (x, v) = (state.positions.clone(), state.velocities.clone());
+    let dt = 1e-4;
+    let mut f = vec![Vec3::ZERO; model.vertex_count()];
+    compute_with(&model, &x, &v, &mut ForceScratch::default(), &mut f, SpringPath::GatherOnly);
+    let mut sol = Solver::new(&model, SolverSettings::default());
+    sol.step(&model, &mut state, dt).unwrap();
+    for i in 0..model.vertex_count() {
+        if model.is_pinned(i) {
+            continue;
+        }
+        let vn = v[i] + (f[i] * model.inv_mass[i]) * dt;
+        let xn = x[i] + vn * dt;
+        assert_eq!(state.velocities[i], vn, "vertex {i}");
+        assert_eq!(state.positions[i], xn, "vertex {i}");
+    }
+}
