@@ -27,12 +27,14 @@
 //! ```
 
 pub mod compare;
+pub mod demo;
 pub mod encode;
 pub mod error;
 pub mod gpu;
 mod offscreen;
 pub mod scene;
 pub mod tessellate;
+pub mod viewer;
 
 pub use error::RenderError;
 pub use offscreen::{OFFSCREEN_FORMAT, Renderer, check_msaa};

@@ -1,7 +1,7 @@
 //! [`Renderer`]: pictures without a window, read back as [`RgbaImage`]s.
 
 use crate::error::RenderError;
-use crate::gpu::{Gpu, ScenePainter, Targets, read_texture};
+use crate::gpu::{DrawTargets, Gpu, Picture, ScenePainter, read_texture};
 use crate::scene::SceneView;
 use image::RgbaImage;
 
@@ -12,7 +12,8 @@ pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unor
 pub struct Renderer {
     gpu: Gpu,
     painter: ScenePainter,
-    targets: Targets,
+    targets: DrawTargets,
+    picture: Picture,
     msaa: u32,
 }
 
@@ -39,8 +40,9 @@ impl Renderer {
         let gpu = Gpu::new_offscreen()?;
         gpu.check_size(width, height)?;
         let painter = ScenePainter::new(&gpu.device, OFFSCREEN_FORMAT, msaa);
-        let targets = Targets::new(&gpu.device, width, height, msaa, OFFSCREEN_FORMAT);
-        Ok(Renderer { gpu, painter, targets, msaa })
+        let targets = DrawTargets::new(&gpu.device, width, height, msaa, OFFSCREEN_FORMAT);
+        let picture = Picture::new(&gpu.device, width, height, OFFSCREEN_FORMAT);
+        Ok(Renderer { gpu, painter, targets, picture, msaa })
     }
 
     /// (width, height) of the pictures [pixels].
@@ -61,7 +63,8 @@ impl Renderer {
     pub fn resize(&mut self, width: u32, height: u32) -> Result<(), RenderError> {
         self.gpu.check_size(width, height)?;
         if (width, height) != self.size() {
-            self.targets = Targets::new(&self.gpu.device, width, height, self.msaa, OFFSCREEN_FORMAT);
+            self.targets = DrawTargets::new(&self.gpu.device, width, height, self.msaa, OFFSCREEN_FORMAT);
+            self.picture = Picture::new(&self.gpu.device, width, height, OFFSCREEN_FORMAT);
         }
         Ok(())
     }
@@ -73,9 +76,9 @@ impl Renderer {
         let Gpu { device, queue, .. } = &self.gpu;
         self.painter.prepare(device, queue, scene, w as f32 / h as f32);
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("drape frame") });
-        let (colour, resolve, depth) = self.targets.attachments();
+        let (colour, resolve, depth) = self.targets.attachments(&self.picture.view);
         self.painter.encode(&mut encoder, colour, resolve, depth);
         queue.submit([encoder.finish()]);
-        read_texture(device, queue, &self.targets.resolved)
+        read_texture(device, queue, &self.picture.texture)
     }
 }

@@ -7,7 +7,7 @@ mod painter;
 mod pipelines;
 mod targets;
 
-pub use context::{Gpu, MAX_SIDE};
+pub use context::{Gpu, MAX_SIDE, backend_order, instance};
 pub use geometry::{FrameGeometry, srgb_to_linear};
 pub use painter::{KEY_LIGHT, ScenePainter};
-pub use targets::{Targets, read_texture};
+pub use targets::{DrawTargets, Picture, read_texture};

@@ -1,4 +1,4 @@
-//! [`Targets`]: the textures one picture is drawn into — an MSAA colour
+//! [`DrawTargets`] and [`Picture`]: the textures one picture is drawn into — an MSAA colour
 //! buffer, the single-sample texture it resolves to, and a depth buffer —
 //! and reading that texture back to the CPU.
 
@@ -6,51 +6,59 @@ use super::pipelines::DEPTH_FORMAT;
 use crate::error::RenderError;
 use image::RgbaImage;
 
-pub struct Targets {
+/// The MSAA colour buffer (when msaa > 1) and the depth buffer for drawing
+/// into a picture of one size.
+pub struct DrawTargets {
     pub width: u32,
     pub height: u32,
-    pub format: wgpu::TextureFormat,
-    /// The MSAA colour buffer (None when msaa is 1).
     msaa_view: Option<wgpu::TextureView>,
-    /// The finished picture.
-    pub resolved: wgpu::Texture,
-    resolved_view: wgpu::TextureView,
     depth_view: wgpu::TextureView,
 }
 
-impl Targets {
-    pub fn new(device: &wgpu::Device, width: u32, height: u32, msaa: u32, format: wgpu::TextureFormat) -> Targets {
-        let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
-        let texture = |label, samples, format, usage| {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(label),
-                size,
-                mip_level_count: 1,
-                sample_count: samples,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        };
+fn texture(device: &wgpu::Device, label: &str, w: u32, h: u32, samples: u32, format: wgpu::TextureFormat, usage: wgpu::TextureUsages) -> wgpu::Texture {
+    device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: samples,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage,
+        view_formats: &[],
+    })
+}
+
+impl DrawTargets {
+    pub fn new(device: &wgpu::Device, width: u32, height: u32, msaa: u32, format: wgpu::TextureFormat) -> DrawTargets {
         let attach = wgpu::TextureUsages::RENDER_ATTACHMENT;
-        let resolved = texture("drape picture", 1, format, attach | wgpu::TextureUsages::COPY_SRC);
-        let msaa_view = (msaa > 1).then(|| texture("drape msaa colour", msaa, format, attach).create_view(&Default::default()));
-        let depth_view = texture("drape depth", msaa, DEPTH_FORMAT, attach).create_view(&Default::default());
-        let resolved_view = resolved.create_view(&Default::default());
-        Targets { width, height, format, msaa_view, resolved, resolved_view, depth_view }
+        let msaa_view = (msaa > 1).then(|| texture(device, "drape msaa colour", width, height, msaa, format, attach).create_view(&Default::default()));
+        let depth_view = texture(device, "drape depth", width, height, msaa, DEPTH_FORMAT, attach).create_view(&Default::default());
+        DrawTargets { width, height, msaa_view, depth_view }
     }
 
-    /// (colour attachment, resolve target, depth) for [`super::ScenePainter::encode`].
-    pub fn attachments(&self) -> (&wgpu::TextureView, Option<&wgpu::TextureView>, &wgpu::TextureView) {
+    /// (colour attachment, resolve target, depth) for drawing into `out`, a
+    /// single-sample texture of the same size: with MSAA the samples are
+    /// drawn into the MSAA buffer and resolved into `out`.
+    pub fn attachments<'a>(&'a self, out: &'a wgpu::TextureView) -> (&'a wgpu::TextureView, Option<&'a wgpu::TextureView>, &'a wgpu::TextureView) {
         match &self.msaa_view {
-            Some(m) => (m, Some(&self.resolved_view), &self.depth_view),
-            None => (&self.resolved_view, None, &self.depth_view),
+            Some(m) => (m, Some(out), &self.depth_view),
+            None => (out, None, &self.depth_view),
         }
     }
+}
 
-    pub fn resolved_view(&self) -> &wgpu::TextureView {
-        &self.resolved_view
+/// A finished picture on the GPU, which can be read back.
+pub struct Picture {
+    pub texture: wgpu::Texture,
+    pub view: wgpu::TextureView,
+}
+
+impl Picture {
+    pub fn new(device: &wgpu::Device, width: u32, height: u32, format: wgpu::TextureFormat) -> Picture {
+        let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
+        let texture = texture(device, "drape picture", width, height, 1, format, usage);
+        let view = texture.create_view(&Default::default());
+        Picture { texture, view }
     }
 }
 

@@ -1,48 +1,16 @@
 //! Scenes and pixel helpers shared by the integration tests.
 #![allow(dead_code)]
 
-use drape::collide::{Collider, Pose, Response, Shape};
-use drape::{ClothSpec, GridSpec, Model, ModelBuilder, Vec3};
+use drape::{Model, Vec3};
 use drape_render::gpu::srgb_to_linear;
 use drape_render::{RenderError, Renderer, Srgb};
 use image::{Rgba, RgbaImage};
 
-pub const SPHERE_RADIUS: f32 = 0.4;
-pub const GROUND_Y: f32 = -0.6;
+pub use drape_render::demo::{SPHERE_RADIUS, draped_positions};
 
-/// A 1.6 m square cloth of 40×40 vertices above a sphere of radius 0.4 m at
-/// the origin, over a ground plane at y = −0.6 m (the drape-on-sphere setup).
+/// The drape-on-sphere setup: a 1.6 m cloth of 40×40 vertices over a ball and a ground.
 pub fn drape_on_sphere_model() -> Model {
-    let cloth = ClothSpec::grid(GridSpec {
-        origin: Vec3::new(-0.8, 0.5, 0.8),
-        u: Vec3::X,
-        v: Vec3::NEG_Z,
-        ..GridSpec::new(1.6, 1.6, 40, 40)
-    });
-    let sphere = Collider::fixed("ball", Shape::Sphere { radius: SPHERE_RADIUS }, Pose::IDENTITY, Response::Slide, "collider[0]").unwrap();
-    let ground = Collider::fixed("ground", Shape::Plane, Pose::at(Vec3::new(0.0, GROUND_Y, 0.0)), Response::Slide, "collider[1]").unwrap();
-    ModelBuilder::new().cloth(cloth).collider(sphere).collider(ground).build().unwrap()
-}
-
-/// The cloth laid over the sphere by arc length from the top: the middle
-/// follows the sphere down to its equator, the rest hangs straight down.
-/// A stand-in for a simulated drape, close enough to look at.
-pub fn draped_positions(model: &Model) -> Vec<Vec3> {
-    let r = SPHERE_RADIUS * 1.02;
-    model
-        .rest_positions
-        .iter()
-        .map(|p| {
-            let (d, phi) = ((p.x * p.x + p.z * p.z).sqrt(), p.z.atan2(p.x));
-            let theta = d / r;
-            let (c, s) = (phi.cos(), phi.sin());
-            if theta <= std::f32::consts::FRAC_PI_2 {
-                Vec3::new(r * theta.sin() * c, r * theta.cos(), r * theta.sin() * s)
-            } else {
-                Vec3::new(r * c, -(d - r * std::f32::consts::FRAC_PI_2), r * s)
-            }
-        })
-        .collect()
+    drape_render::demo::drape_on_sphere(40)
 }
 
 /// A renderer, or `None` (with a note) when this machine has no adapter and
