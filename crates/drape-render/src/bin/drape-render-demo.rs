@@ -4,6 +4,7 @@
 //!
 //!   drape-render-demo view [--screenshot FILE.png --frames N] [--size WxH]
 //!   drape-render-demo still FILE.png [--size WxH]
+//!   drape-render-demo anim FILE.gif|FILE.mp4 [--size WxH] [--frames N]
 //!   drape-render-demo bench [--size WxH] [--frames N]
 
 use drape::SolverSettings;
@@ -92,6 +93,36 @@ fn run(a: Args) -> Result<(), RenderError> {
             let cam = still_scene(&model, &pos, w as f32 / h as f32);
             let img = r.render(&SceneView::of_model(&model, &pos, 0.0, cam))?;
             drape_render::encode::save_png(&out, &img)
+        }
+        "anim" => {
+            let out = a.file.ok_or_else(|| RenderError::Scene("anim needs an output file".into()))?;
+            let model = drape_render::demo::drape_on_sphere(32);
+            let mut state = drape::State::new(&model);
+            let mut solver = drape::Solver::new(&model, SolverSettings::default());
+            // First simulate, keeping every frame, so the camera can frame the whole run.
+            let mut frames = vec![(state.time, state.positions.clone())];
+            let mut bounds = Bounds::EMPTY;
+            bounds.include_points(&state.positions);
+            for c in &model.colliders {
+                bounds.include_collider(c.shape(), &c.pose_at(0.0));
+            }
+            for _ in 1..a.frames.unwrap_or(90) {
+                solver.frame(&model, &mut state, 1.0 / 30.0, 80).map_err(|e| RenderError::Scene(e.to_string()))?;
+                bounds.include_points(&state.positions);
+                frames.push((state.time, state.positions.clone()));
+            }
+            let mut r = Renderer::new_offscreen(w, h, 4)?;
+            let cam = Camera::framing(&bounds, w as f32 / h as f32);
+            let mut writer = drape_render::encode::AnimationWriter::create(&out, w, h, 30)?;
+            let t = Instant::now();
+            for (time, pos) in &frames {
+                let mut scene = SceneView::of_model(&model, pos, *time, cam);
+                scene.stage = Some(bounds);
+                writer.push(&r.render(&scene)?)?;
+            }
+            writer.finish()?;
+            println!("{} frames in {:.1} s", frames.len(), t.elapsed().as_secs_f64());
+            Ok(())
         }
         "bench" => {
             let model = drape_render::demo::drape_on_sphere(64);

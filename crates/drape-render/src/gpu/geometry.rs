@@ -2,7 +2,7 @@
 //! shadow casters first (cloth, bounded colliders), then the ground.
 
 use crate::scene::{Bounds, SceneView, Srgb};
-use crate::tessellate::{SurfaceMesh, ground_square, shape_surface, smooth_normals, unique_edges};
+use crate::tessellate::{SurfaceMesh, ground_square, mean_edge_length, shape_surface, smooth_normals, unique_edges};
 use bytemuck::{Pod, Zeroable};
 use drape::collide::Shape;
 use glam::Vec3;
@@ -66,9 +66,10 @@ impl FrameGeometry {
         let mut g = FrameGeometry { stage: scene.stage.unwrap_or_else(|| scene.bounds()), ..FrameGeometry::default() };
         g.add_cloth(scene);
         let collider = linear(scene.options.collider);
+        let inset = scene.options.collider_inset.unwrap_or_else(|| 0.25 * mean_edge_length(scene.positions, scene.triangles));
         for c in scene.colliders.iter() {
             if let Some(mesh) = shape_surface(c.shape) {
-                g.add_mesh(&mesh.posed(&c.pose), collider, collider, None);
+                g.add_mesh(&mesh.inset(inset).posed(&c.pose), collider, collider, None);
             }
         }
         g.caster_indices = g.indices.len() as u32;
@@ -78,6 +79,7 @@ impl FrameGeometry {
         let half = reach * 4.0;
         for c in scene.colliders.iter().filter(|c| matches!(c.shape, Shape::Plane)) {
             let (mesh, rel) = ground_square(&c.pose, stage.centre(), half);
+            let mesh = mesh.inset(inset);
             let local: Vec<[f32; 2]> = mesh.positions.iter().map(|p| {
                 let q = c.pose.inverse_transform_point(*p);
                 [q.x, q.z]

@@ -34,6 +34,13 @@ pub struct RenderOptions {
     pub ground: [Srgb; 2],
     /// Clear colour. Default a pale blue-grey.
     pub background: Srgb,
+    /// How far colliders are drawn inside their true surface [m]. A cloth
+    /// resting on a collider lies on it only at its vertices; between them its
+    /// flat triangles cut into a curved surface, and on a flat one the two
+    /// fight over depth. Drawing the collider a little smaller hides both.
+    /// Default `None`: a quarter of the cloth's mean edge length, which covers
+    /// the cut of an edge of length L into any surface of radius ≥ L/2.
+    pub collider_inset: Option<f32>,
     /// A shadow from the key light (above) onto the ground, the colliders and
     /// the cloth itself. Default on.
     pub shadows: bool,
@@ -48,6 +55,7 @@ impl Default for RenderOptions {
             collider: [185, 185, 190],
             ground: [[205, 205, 200], [232, 232, 228]],
             background: [226, 232, 240],
+            collider_inset: None,
             shadows: true,
         }
     }

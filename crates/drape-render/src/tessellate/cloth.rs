@@ -21,6 +21,21 @@ pub fn smooth_normals(positions: &[Vec3], triangles: &[[u32; 3]]) -> Vec<Vec3> {
     n
 }
 
+/// Mean length of the triangles' edges [m] (shared edges counted twice; 0 without triangles).
+pub fn mean_edge_length(positions: &[Vec3], triangles: &[[u32; 3]]) -> f32 {
+    if triangles.is_empty() {
+        return 0.0;
+    }
+    let sum: f64 = triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| positions[i as usize]);
+            ((b - a).length() + (c - b).length() + (a - c).length()) as f64
+        })
+        .sum();
+    (sum / (3 * triangles.len()) as f64) as f32
+}
+
 /// Every edge of the triangles once, as (smaller, larger) vertex index, sorted.
 pub fn unique_edges(triangles: &[[u32; 3]]) -> Vec<[u32; 2]> {
     let mut e: Vec<[u32; 2]> = triangles

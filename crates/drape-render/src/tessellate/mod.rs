@@ -9,7 +9,7 @@ mod ground;
 mod mesh;
 mod sphere;
 
-pub use cloth::{smooth_normals, unique_edges};
+pub use cloth::{mean_edge_length, smooth_normals, unique_edges};
 pub use ground::ground_square;
 
 use drape::collide::{Pose, Shape};
@@ -70,6 +70,15 @@ impl SurfaceMesh {
             .copied()
             .collect();
         self.indices = keep;
+    }
+
+    /// Moves every vertex `depth` [m] against its normal: the surface shrinks
+    /// into the solid (flat faces move parallel to themselves).
+    pub fn inset(mut self, depth: f32) -> SurfaceMesh {
+        for (p, n) in self.positions.iter_mut().zip(&self.normals) {
+            *p -= *n * depth;
+        }
+        self
     }
 
     pub fn triangle_count(&self) -> usize {
@@ -133,6 +142,19 @@ mod tests {
             assert_outward(&shape_surface(s).unwrap());
         }
         assert!(shape_surface(&Shape::Plane).is_none());
+    }
+
+    #[test]
+    fn inset_shrinks_a_sphere_and_moves_box_faces_in() {
+        for p in shape_surface(&Shape::Sphere { radius: 1.0 }).unwrap().inset(0.1).positions {
+            assert!((p.length() - 0.9).abs() < 1e-5);
+        }
+        let h = Vec3::new(0.3, 0.2, 0.1);
+        for p in shape_surface(&Shape::Box { half_extents: h }).unwrap().inset(0.05).positions {
+            // Each face moved in by 0.05; its corners stay at the full extent along the face's own axes.
+            assert!((p.abs() - h).min_element().abs() < 1e-6 || (p.abs() - (h - Vec3::splat(0.05))).abs().min_element() < 1e-6);
+            assert!(p.abs().cmple(h + Vec3::splat(1e-6)).all());
+        }
     }
 
     #[test]
