@@ -51,7 +51,9 @@ fn resolve_vertex(cs: &[Collider], frames: &[Frame], passes: u32, s: Vec3, x: &m
     for pass in 0..passes {
         let mut hit = false;
         for (c, f) in cs.iter().zip(frames) {
-            let Some((proj, depth)) = contact(c, f, *x) else { continue };
+            // Once moved, rounding-level depths are not contacts any more.
+            let threshold = if pass == 0 { 0.0 } else { rounding(*x) };
+            let Some((proj, depth)) = contact(c, f, *x, threshold) else { continue };
             hit = true;
             if pass == 0 {
                 touched = true;
@@ -65,43 +67,39 @@ fn resolve_vertex(cs: &[Collider], frames: &[Frame], passes: u32, s: Vec3, x: &m
         }
     }
     stats.contacts += touched as u32;
-    let tolerance = skin(*x);
-    if cs.iter().zip(frames).any(|(c, f)| contact(c, f, *x).is_some_and(|(_, depth)| depth > tolerance)) {
+    let tolerance = rounding(*x);
+    if cs.iter().zip(frames).any(|(c, f)| contact(c, f, *x, tolerance).is_some()) {
         stats.still_inside += 1;
     }
 }
 
-/// The collider-frame projection and penetration depth [m] (> 0) of a world
-/// point that is in contact at the end of the step.
+/// The collider-frame projection and penetration depth [m] of a world point
+/// deeper than `threshold` [m] inside the collider grown by its thickness at
+/// the end of the step.
 #[inline]
-fn contact(c: &Collider, f: &Frame, x: Vec3) -> Option<(Projection, f32)> {
-    let local = f.local(x);
+fn contact(c: &Collider, f: &Frame, x: Vec3, threshold: f32) -> Option<(Projection, f32)> {
     let th = c.thickness();
-    if c.shape().culls(local, th) {
-        return None;
-    }
-    let proj = c.shape().project_local(local);
+    let proj = c.shape().contact_local(f.local(x), th - threshold)?;
     let depth = th - proj.distance;
-    (depth > 0.0).then_some((proj, depth))
+    (depth > threshold).then_some((proj, depth))
 }
 
-/// How far past the thickness a pushed-out vertex is placed [m]: a few units
-/// in the last place of its coordinates, so rounding does not leave it a
-/// hair inside. Also the depth below which a vertex is not "still inside".
+/// The depth [m] that rounding can leave after a vertex was put on a surface:
+/// a few units in the last place of its coordinates. A vertex no deeper than
+/// this is not in contact again in a later pass, nor "still inside".
 #[inline]
-fn skin(x: Vec3) -> f32 {
-    4.0 * f32::EPSILON * (1.0 + x.abs().max_element())
+fn rounding(x: Vec3) -> f32 {
+    2.0 * f32::EPSILON * (1.0 + x.abs().max_element())
 }
 
 /// Moves one vertex out of one collider and sets its velocity.
 fn apply(c: &Collider, f: &Frame, proj: &Projection, depth: f32, s: Vec3, x: &mut Vec3, v: &mut Vec3) {
     let n = f.rotate(proj.normal);
-    let on_surface = f.world(proj.point);
-    let surface = on_surface + n * (c.thickness() + skin(on_surface));
+    let surface = f.world(proj.point) + n * c.thickness();
     match c.response() {
         Response::Stick => {
             let carried = f.carry(s);
-            let target = if contact(c, f, carried).is_some() { surface } else { carried };
+            let target = if contact(c, f, carried, rounding(carried)).is_some() { surface } else { carried };
             *x = target;
             *v = f.surface_velocity(target);
         }

@@ -58,18 +58,20 @@ impl Shape {
         }
     }
 
-    /// A cheap, conservative test: `true` only when `p` (collider frame) is
-    /// farther than `margin` [m] outside the solid, so no projection is needed.
+    /// The projection of `p` (collider frame), or `None` when `p` is
+    /// certainly farther than `margin` [m] outside the solid — decided
+    /// cheaply, so the contact test of far vertices costs little.
     #[inline]
-    pub fn culls(&self, p: Vec3, margin: f32) -> bool {
-        match self {
+    pub fn contact_local(&self, p: Vec3, margin: f32) -> Option<Projection> {
+        let culled = match self {
             Shape::Sphere { radius } => sphere::culls(*radius, p, margin),
             Shape::Plane => plane::culls(p, margin),
             Shape::Box { half_extents } => box_shape::culls(*half_extents, p, margin),
             Shape::Cylinder { radius, half_height } => cylinder::culls(*radius, *half_height, p, margin),
             Shape::Capsule { radius, half_height } => capsule::culls(*radius, *half_height, p, margin),
-            Shape::Mesh(m) => m.culls(p, margin),
-        }
+            Shape::Mesh(m) => return m.contact(p, margin),
+        };
+        if culled { None } else { Some(self.project_local(p)) }
     }
 
     /// The shape's name as scene files spell it.

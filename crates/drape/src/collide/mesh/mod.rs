@@ -3,6 +3,7 @@
 //! the closest feature (face, edge or vertex) says whether the point is
 //! inside — exact for a closed, consistently wound mesh.
 
+mod ray_inside;
 mod torus;
 mod validate;
 
@@ -24,6 +25,10 @@ pub struct MeshShape {
     max: Vec3,
     volume: f64,
     reversed: bool,
+    /// Distance [m] within which contact queries use the closest point
+    /// directly; farther points are first tested with a ray (2 % of the
+    /// bounding box's diagonal).
+    reach: f32,
 }
 
 impl std::fmt::Debug for MeshShape {
@@ -62,7 +67,8 @@ impl MeshShape {
         let (min, max) = positions.iter().fold((Vec3::INFINITY, Vec3::NEG_INFINITY), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
         let mesh = TriMesh::with_flags(positions, triangles, TriMeshFlags::ORIENTED)
             .map_err(|e| super::invalid(field.to_string(), format!("cannot build the mesh: {e}")))?;
-        Ok(MeshShape { mesh, min, max, volume: signed.abs(), reversed })
+        let reach = 0.02 * (max - min).length();
+        Ok(MeshShape { mesh, min, max, volume: signed.abs(), reversed, reach })
     }
 
     pub fn positions(&self) -> &[Vec3] {
@@ -85,18 +91,31 @@ impl MeshShape {
         self.reversed
     }
 
-    #[inline]
-    pub(crate) fn culls(&self, p: Vec3, margin: f32) -> bool {
+    /// The projection of `p` unless `p` is certainly farther than `margin`
+    /// [m] outside (then `None`); fast however far `p` is from the surface.
+    pub fn contact(&self, p: Vec3, margin: f32) -> Option<Projection> {
         let m = Vec3::splat(margin);
-        p.cmplt(self.min - m).any() || p.cmpgt(self.max + m).any()
+        if p.cmplt(self.min - m).any() || p.cmpgt(self.max + m).any() {
+            return None;
+        }
+        let reach = margin.max(self.reach);
+        match self.mesh.project_local_point_and_get_location_with_max_dist(p, false, reach) {
+            Some((proj, (tri, location))) => Some(self.projection(p, proj.point, proj.is_inside, tri, location)),
+            // Farther than `reach` from the surface: outside, or deep inside.
+            None => ray_inside::is_inside(&self.mesh, p).then(|| self.project(p)),
+        }
     }
 
     /// Closest surface point, outward normal and inside test (collider frame).
     pub fn project(&self, p: Vec3) -> Projection {
         let (proj, (tri, location)) = self.mesh.project_local_point_and_get_location(p, false);
-        let diff = p - proj.point;
+        self.projection(p, proj.point, proj.is_inside, tri, location)
+    }
+
+    fn projection(&self, p: Vec3, point: Vec3, is_inside: bool, tri: u32, location: TrianglePointLocation) -> Projection {
+        let diff = p - point;
         let d = diff.length();
-        let inside = proj.is_inside && d > 0.0;
+        let inside = is_inside && d > 0.0;
         // Far from the surface the offset gives the normal; on it (where the
         // offset's direction is noise) the feature's pseudo-normal does.
         let scale = 1.0 + p.abs().max_element();
@@ -105,7 +124,7 @@ impl MeshShape {
         } else {
             self.pseudo_normal(tri, location)
         };
-        Projection { point: proj.point, normal, inside, distance: if inside { -d } else { d } }
+        Projection { point, normal, inside, distance: if inside { -d } else { d } }
     }
 
     /// Unit outward pseudo-normal of the feature a projection landed on.
