@@ -58,7 +58,10 @@ fn the_front_shows_from_above_and_the_back_from_below() {
     let colours = ClothColours::default();
     for (eye_y, looks_at_front) in [(2.0f32, up), (-2.0, !up)] {
         let camera = Camera::look_at(Vec3::new(0.3, eye_y, 1.2), Vec3::ZERO, 45.0);
-        let img = r.render(&SceneView::of_model(&model, &model.rest_positions, 0.0, camera)).unwrap();
+        let mut scene = SceneView::of_model(&model, &model.rest_positions, 0.0, camera);
+        // No floor: from below it would hide the cloth.
+        scene.options.floor = false;
+        let img = r.render(&scene).unwrap();
         keep(&img, &format!("flat_from_y{eye_y}"));
         let front = count(&img, |p| is_shade_of(p, colours.front));
         let back = count(&img, |p| is_shade_of(p, colours.back));

@@ -33,7 +33,7 @@ fn render() -> Option<RgbaImage> {
         cloths: vec![],
         colliders: vec![],
         camera: camera(),
-        options: RenderOptions::default(),
+        options: RenderOptions { floor: false, ..RenderOptions::default() },
         stage: None,
     };
     Some(r.render(&scene).unwrap())

@@ -4,7 +4,7 @@
 use crate::scene::{Bounds, SceneView, Srgb};
 use crate::tessellate::{SurfaceMesh, ground_square, mean_edge_length, shape_surface, smooth_normals, unique_edges};
 use bytemuck::{Pod, Zeroable};
-use drape::collide::Shape;
+use drape::collide::{Pose, Shape};
 use glam::Vec3;
 
 #[repr(C)]
@@ -77,11 +77,15 @@ impl FrameGeometry {
         let reach = stage.radius().max(1e-3);
         g.ground_cell = nice_step(reach / 3.0);
         let half = reach * 4.0;
-        for c in scene.colliders.iter().filter(|c| matches!(c.shape, Shape::Plane)) {
-            let (mesh, rel) = ground_square(&c.pose, stage.centre(), half);
+        let mut grounds: Vec<Pose> = scene.colliders.iter().filter(|c| matches!(c.shape, Shape::Plane)).map(|c| c.pose).collect();
+        if grounds.is_empty() && scene.options.floor {
+            grounds.push(Pose::at(Vec3::new(0.0, stage.min.y - 0.02 * 2.0 * reach, 0.0)));
+        }
+        for pose in &grounds {
+            let (mesh, rel) = ground_square(pose, stage.centre(), half);
             let mesh = mesh.inset(inset);
             let local: Vec<[f32; 2]> = mesh.positions.iter().map(|p| {
-                let q = c.pose.inverse_transform_point(*p);
+                let q = pose.inverse_transform_point(*p);
                 [q.x, q.z]
             }).collect();
             let ground: Vec<[f32; 4]> = (0..4).map(|i| [local[i][0], local[i][1], rel[i][0] / half, rel[i][1] / half]).collect();

@@ -41,6 +41,11 @@ pub struct RenderOptions {
     /// Default `None`: a quarter of the cloth's mean edge length, which covers
     /// the cut of an edge of length L into any surface of radius ≥ L/2.
     pub collider_inset: Option<f32>,
+    /// When the scene has no plane collider, draw a checkered floor just
+    /// below the stage (its lowest point less 2 % of its size) to catch the
+    /// shadow and show which way is down. A picture aid only: the cloth does
+    /// not collide with it. Default on.
+    pub floor: bool,
     /// A shadow from the key light (above) onto the ground, the colliders and
     /// the cloth itself. Default on.
     pub shadows: bool,
@@ -56,6 +61,7 @@ impl Default for RenderOptions {
             ground: [[205, 205, 200], [232, 232, 228]],
             background: [226, 232, 240],
             collider_inset: None,
+            floor: true,
             shadows: true,
         }
     }
