@@ -36,6 +36,9 @@ pub enum RenderError {
     /// A frame whose size differs from the animation's.
     #[error("{path}: frame {index} is {got_w}x{got_h}, but the animation is {width}x{height}")]
     FrameSize { path: PathBuf, index: usize, got_w: u32, got_h: u32, width: u32, height: u32 },
+    /// A frame asked for that the run does not have.
+    #[error("frame {index} is past the end: the run has {frames} frames (0 to {last})", last = frames.saturating_sub(1))]
+    FrameIndex { index: usize, frames: usize },
     /// Writing or encoding an image file failed.
     #[error("{path}: {detail}")]
     Write { path: PathBuf, detail: String },

@@ -10,6 +10,8 @@
 //!   through Mesa's software Vulkan driver (Debian `mesa-vulkan-drivers`).
 //! - [`encode`] writes PNG, animated GIF and MP4 (through `ffmpeg`).
 //! - [`compare`] puts two pictures side by side with labels.
+//! - [`film`] renders a whole run into one file by its extension (what the
+//!   CLI's `drape render` and `drape run --render` call).
 //! - [`viewer`] opens a window on a live [`viewer::Simulation`].
 //!
 //! ```no_run
@@ -30,6 +32,7 @@ pub mod compare;
 pub mod demo;
 pub mod encode;
 pub mod error;
+pub mod film;
 pub mod gpu;
 mod offscreen;
 pub mod scene;
