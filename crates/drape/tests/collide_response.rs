@@ -173,3 +173,27 @@ fn a_moving_surface_gives_its_velocity_to_the_vertex_it_pushes() {
     assert!((s.positions[0].y - floor).abs() < 1e-5);
     assert!((s.velocities[0] - Vec3::new(3.0, 2.0, 0.0)).length() < 1e-3, "{}", s.velocities[0]);
 }
+
+#[test]
+fn a_non_finite_vertex_does_not_panic_any_shape() {
+    // The blow-up guard reports it after the response; the response must survive it.
+    let (p, t) = drape::collide::mesh::torus(0.5, 0.2, 8, 6, "t").unwrap();
+    let mesh = Shape::Mesh(std::sync::Arc::new(drape::collide::MeshShape::new(p, t, "m").unwrap()));
+    let shapes = [
+        Shape::Sphere { radius: 1.0 },
+        Shape::Plane,
+        Shape::Box { half_extents: Vec3::ONE },
+        Shape::Cylinder { radius: 1.0, half_height: 1.0 },
+        Shape::Capsule { radius: 1.0, half_height: 1.0 },
+        mesh,
+    ];
+    for shape in shapes {
+        for r in [Response::Stick, Response::Slide, Response::Friction(0.5)] {
+            let m = model_with(vec![collider(shape.clone(), Pose::IDENTITY, r)]);
+            for bad in [Vec3::NAN, Vec3::new(f32::INFINITY, 0.0, 0.0)] {
+                let (s, stats) = respond_one(&m, Vec3::ZERO, bad, bad, 0.0, 4);
+                assert!(!s.positions[0].is_finite() || stats.contacts == 1, "{shape:?}");
+            }
+        }
+    }
+}

@@ -231,3 +231,47 @@ fn same_input_gives_the_same_bits() {
     assert!(a.1.iter().any(|r| r.contacts > 0));
     assert_eq!(a, b);
 }
+
+/// Steps a falling cloth onto a sticky ball next to the same cloth without
+/// the ball (same integration, bit for bit) and checks every vertex: the
+/// ones the free step put inside end exactly at their start-of-step
+/// position carried by the ball's motion; all others are untouched.
+fn stick_ends_at_the_carried_start(motion: ColliderMotion, tolerance: f32) {
+    let ball = moving(Shape::Sphere { radius: 0.3 }, motion, Response::Stick, 0.0);
+    let cloth = || pinned_at_two_corners(square(1.0, 13, Vec3::new(0.0, 0.33, 0.0)));
+    let (m, free_model) = (model(cloth(), vec![ball.clone()]), model(cloth(), vec![]));
+    let mut state = State::new(&m);
+    let (mut solver, mut free_solver) = (Solver::new(&m, SolverSettings::default()), Solver::new(&free_model, SolverSettings::default()));
+    let mut stuck = 0;
+    for _ in 0..600 {
+        let (start, t0) = (state.positions.clone(), state.time);
+        let mut free = state.clone();
+        free_solver.step(&free_model, &mut free, DT).unwrap();
+        solver.step(&m, &mut state, DT).unwrap();
+        let t1 = state.time;
+        let (p0, p1) = (ball.pose_at(t0), ball.pose_at(t1));
+        for i in 0..m.vertex_count() {
+            let carried = p1.transform_point(p0.inverse_transform_point(start[i]));
+            let hit = !m.is_pinned(i) && ball.penetration(free.positions[i], t1) > 0.0;
+            if hit && ball.penetration(carried, t1) < 0.0 {
+                let off = (state.positions[i] - carried).length();
+                assert!(off <= tolerance, "vertex {i} ended {off:e} m from its carried start");
+                stuck += 1;
+            } else if !hit {
+                assert_eq!(state.positions[i], free.positions[i], "vertex {i} was moved without a contact");
+            }
+        }
+    }
+    assert!(stuck > 1000, "only {stuck} stuck vertex-steps");
+}
+
+#[test]
+fn stick_on_a_static_ball_ends_exactly_at_the_start() {
+    stick_ends_at_the_carried_start(ColliderMotion::Static(Pose::IDENTITY), 0.0);
+}
+
+#[test]
+fn stick_on_a_moving_ball_ends_at_the_start_moved_with_it() {
+    let start = Pose::new(Vec3::new(0.0, -0.05, 0.0), Quat::from_rotation_x(0.3));
+    stick_ends_at_the_carried_start(ColliderMotion::Velocity { start, linear: Vec3::new(0.1, 0.1, 0.0), angular: Vec3::new(0.5, 2.0, 0.0) }, 1e-6);
+}
