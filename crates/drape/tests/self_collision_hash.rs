@@ -15,11 +15,11 @@ impl Rng {
     }
 }
 
-fn hashed_pairs(points: &[Vec3], d: f32, keep: impl Fn(u32, u32) -> bool) -> Vec<(u32, u32)> {
+fn hashed_pairs(points: &[Vec3], d: f32, keep: impl Fn(u32, u32) -> bool + Sync) -> Vec<(u32, u32)> {
     let mut hash = SpatialHash::default();
     hash.build(points, d);
     let mut out = Vec::new();
-    hash.pairs(points, keep, &mut out);
+    hash.pairs(points, d, keep, &mut out);
     out
 }
 
@@ -105,7 +105,7 @@ fn pairs_touching_a_subset_are_the_brute_force_pairs_with_an_end_in_it() {
     let mut hash = SpatialHash::default();
     hash.build(&points, d);
     let mut out = Vec::new();
-    hash.pairs_touching(&points, &subset, |_, _| true, &mut out);
+    hash.pairs_touching(&points, &subset, d, |_, _| true, &mut out);
     let expect: Vec<_> = brute_force_pairs(&points, d, |a, b| subset.contains(&a) || subset.contains(&b));
     assert_eq!(out, expect);
     assert!(!out.is_empty());
@@ -119,11 +119,11 @@ fn rebuilding_is_deterministic_and_reuses_the_hash() {
     let mut hash = SpatialHash::default();
     let (mut first, mut second, mut small) = (Vec::new(), Vec::new(), Vec::new());
     hash.build(&a, 0.1);
-    hash.pairs(&a, |_, _| true, &mut first);
+    hash.pairs(&a, 0.1, |_, _| true, &mut first);
     hash.build(&b, 0.2);
-    hash.pairs(&b, |_, _| true, &mut small);
+    hash.pairs(&b, 0.2, |_, _| true, &mut small);
     hash.build(&a, 0.1);
-    hash.pairs(&a, |_, _| true, &mut second);
+    hash.pairs(&a, 0.1, |_, _| true, &mut second);
     assert_eq!(first, second);
     assert_eq!(small, brute_force_pairs(&b, 0.2, |_, _| true));
 }
@@ -147,4 +147,27 @@ fn pairs_just_under_the_distance_apart_are_found_wherever_they_sit() {
         assert_eq!(brute.len(), 400, "{} pairs", brute.len());
         assert_eq!(hashed_pairs(&points, d, |_, _| true), brute, "d = {d}");
     }
+}
+
+#[test]
+fn a_hash_with_spare_reach_serves_points_that_moved_a_little() {
+    // Hashed at `old`, queried at `new`, each point at most (reach − d)/2
+    // away: the pairs are those of the new points (how the back-up reuses
+    // one hash for all its passes).
+    let mut rng = Rng(21);
+    let old: Vec<Vec3> = (0..3000).map(|_| rng.point(-1.0, 1.0)).collect();
+    let (d, slack) = (0.08f32, 0.01f32);
+    let new: Vec<Vec3> = old.iter().map(|p| *p + (rng.point(-1.0, 1.0).normalize_or_zero() * slack * rng.next())).collect();
+    let mut hash = SpatialHash::default();
+    hash.build(&old, d + 2.0 * slack);
+    let all: Vec<u32> = (0..3000).collect();
+    let mut out = Vec::new();
+    hash.pairs_touching(&new, &all, d, |_, _| true, &mut out);
+    assert_eq!(out, brute_force_pairs(&new, d, |_, _| true));
+    // And at the full reach, the all-pairs search over the hashed points.
+    hash.pairs(&old, d + 2.0 * slack, |_, _| true, &mut out);
+    assert_eq!(out, brute_force_pairs(&old, d + 2.0 * slack, |_, _| true));
+    // Large sets run in several parallel chunks; the result is the same.
+    let many: Vec<Vec3> = (0..20000).map(|_| rng.point(-1.0, 1.0)).collect();
+    assert_eq!(hashed_pairs(&many, 0.02, |_, _| true), brute_force_pairs(&many, 0.02, |_, _| true));
 }

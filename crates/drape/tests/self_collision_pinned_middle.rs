@@ -62,3 +62,66 @@ fn marbles_keep_the_falling_cloth_from_passing_through_itself() {
     assert_eq!(crossings_with, 0);
     assert!(crossings_without > 0, "without marbles the cloth should pass through itself");
 }
+
+/// A free cloth falls onto a sphere and drapes around it, its hanging sides
+/// folding against each other, marbles on.
+#[test]
+fn draping_over_a_sphere_still_works_with_marbles() {
+    use drape::collide::{Collider, Pose, Response, Shape};
+    let cloth = ClothSpec::grid(GridSpec::new(1.0, 1.0, N, N));
+    let centre = Vec3::new(0.0, -0.35, 0.0);
+    let sphere = Collider::fixed("ball", Shape::Sphere { radius: 0.3 }, Pose::at(centre), Response::Slide, "collider[0]").unwrap();
+    let model = ModelBuilder::new().cloth(cloth).collider(sphere).self_collision(Some(MarbleSettings::default())).build().unwrap();
+    let settings = model.self_collision.clone().unwrap();
+    let (mut ws, mut pairs) = (sc::Workspace::default(), Vec::new());
+    let (mut touching, mut marble_contacts, mut worst_overlap_pairs) = (0u64, 0u64, 0usize);
+    let end = run(&model, |state, report| {
+        assert_eq!(report.contacts.still_inside, 0);
+        touching += report.contacts.contacts as u64;
+        marble_contacts += report.marbles.overlapping_pairs as u64;
+        sc::overlapping_pairs(&model, &settings, &state.positions, &mut ws, &mut pairs);
+        worst_overlap_pairs = worst_overlap_pairs.max(pairs.len());
+    });
+    let inside = end.positions.iter().filter(|p| (**p - centre).length() < 0.3 - 1e-4).count();
+    let crossings = count_self_intersections(&end.positions, &model.triangles);
+    println!("drape-on-sphere {N}x{N}: sphere contacts {touching}, marble contacts {marble_contacts}, most overlapping pairs after a step {worst_overlap_pairs}, intersections {crossings}");
+    assert!(touching > 0, "the cloth never reached the sphere");
+    assert!(marble_contacts > 0, "the draped sides never touched: marbles untested");
+    // Not guaranteed in general (the sphere's response runs again after the
+    // marbles and may push two vertices together), but it holds here.
+    assert_eq!(worst_overlap_pairs, 0);
+    assert_eq!(inside, 0);
+    assert_eq!(crossings, 0);
+}
+
+/// The marble response gives the same bits with one thread and two (48 x 48
+/// vertices: the broad phase runs in more than one parallel chunk).
+#[test]
+fn marbles_give_identical_bits_with_one_and_two_threads() {
+    use drape::self_collision::MarbleResponse;
+    let run_with = |threads: usize, response: MarbleResponse| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| {
+            let n = 48;
+            let pins = vec![PinSpec::fixed(PinSelector::GridCoords(vec![[n / 2 - n / 8, n / 2], [n / 2 + n / 8, n / 2]]))];
+            let cloth = ClothSpec::grid(GridSpec::new(1.0, 1.0, n, n)).with_pins(pins);
+            let marbles = MarbleSettings::default().with_response(response);
+            let model = ModelBuilder::new().cloth(cloth).self_collision(Some(marbles)).build().unwrap();
+            let mut state = State::new(&model);
+            let mut solver = Solver::new(&model, SolverSettings::default());
+            let mut contacts = 0u64;
+            for _ in 0..1000 {
+                contacts += solver.step(&model, &mut state, 2.5e-4).unwrap().marbles.overlapping_pairs as u64;
+            }
+            (state, contacts)
+        })
+    };
+    let bits = |s: &State| s.positions.iter().chain(&s.velocities).flat_map(|v| v.to_array().map(f32::to_bits)).collect::<Vec<_>>();
+    for response in [MarbleResponse::default(), MarbleResponse::Separate { iterations: 4 }] {
+        let (a, ca) = run_with(1, response);
+        let (b, cb) = run_with(2, response);
+        assert!(ca > 0, "{response:?}: no marble contact in the run");
+        assert_eq!(ca, cb);
+        assert_eq!(bits(&a), bits(&b), "{response:?}");
+    }
+}

@@ -60,7 +60,7 @@ pub(crate) fn no_overlap_at_start(model: &Model, settings: &MarbleSettings) -> R
     hash.build(&positions, 2.0 * r);
     let exempt = Exempt::new(model, settings);
     let mut pairs = Vec::new();
-    hash.pairs(&positions, |a, b| exempt.collides(a, b), &mut pairs);
+    hash.pairs(&positions, 2.0 * r, |a, b| exempt.collides(a, b), &mut pairs);
     let Some(&(a, b)) = pairs.first() else { return Ok(()) };
     let dist = (positions[b as usize] - positions[a as usize]).length();
     let (ca, cb) = (exempt.cloth_of(a), exempt.cloth_of(b));

@@ -126,7 +126,7 @@ pub fn overlapping_pairs(model: &Model, settings: &MarbleSettings, positions: &[
     }
     let exempt = Exempt::new(model, settings);
     ws.hash.build(positions, d);
-    ws.hash.pairs(positions, |a, b| exempt.collides(a, b), out);
+    ws.hash.pairs(positions, d, |a, b| exempt.collides(a, b), out);
 }
 
 /// Finds and resolves overlapping marbles at the end of a step. `start` holds
@@ -137,18 +137,22 @@ pub fn respond(model: &Model, settings: &MarbleSettings, start: &[Vec3], state: 
         return MarbleStats::default(); // not validated: nothing to do
     }
     ws.prepare(model.vertex_count());
-    let mut pairs = std::mem::take(&mut ws.pairs);
-    overlapping_pairs(model, settings, &state.positions, ws, &mut pairs);
-    ws.pairs = pairs;
+    let inv_mass = &model.inv_mass;
+    let reach = match settings.response {
+        MarbleResponse::BackUp { .. } => backup::prepare(inv_mass, start, &state.positions, d, ws),
+        MarbleResponse::Separate { .. } => d,
+    };
+    let exempt = Exempt::new(model, settings);
+    ws.hash.build(&state.positions, reach);
+    ws.hash.pairs(&state.positions, d, |a, b| exempt.collides(a, b), &mut ws.pairs);
     let found = ws.pairs.len() as u32;
     if found == 0 {
         return MarbleStats::default();
     }
-    let exempt = Exempt::new(model, settings);
     let positions = &mut state.positions;
     let remaining = match settings.response {
-        MarbleResponse::BackUp { max_iterations } => backup::resolve(&exempt, &model.inv_mass, start, positions, max_iterations, d, ws),
-        MarbleResponse::Separate { iterations } => separate::resolve(&exempt, &model.inv_mass, start, positions, iterations, d, ws),
+        MarbleResponse::BackUp { max_iterations } => backup::resolve(&exempt, inv_mass, start, positions, max_iterations, d, reach, ws),
+        MarbleResponse::Separate { iterations } => separate::resolve(&exempt, inv_mass, start, positions, iterations, d, ws),
     };
     velocity::apply(settings.velocity, &model.inv_mass, &state.positions, &mut state.velocities, ws);
     for &v in &ws.moved_list {

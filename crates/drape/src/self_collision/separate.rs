@@ -54,7 +54,7 @@ pub(crate) fn resolve(exempt: &Exempt, inv_mass: &[f32], start: &[Vec3], positio
         }
         sweep(inv_mass, start, positions, d, ws);
         ws.hash.build(positions, d);
-        ws.hash.pairs_touching(positions, &ws.active, |a, b| exempt.collides(a, b), &mut ws.pairs);
+        ws.hash.pairs_touching(positions, &ws.active, d, |a, b| exempt.collides(a, b), &mut ws.pairs);
     }
     let movable = ws.pairs.iter().filter(|&&(i, j)| inv_mass[i as usize] + inv_mass[j as usize] > 0.0).count() as u32;
     movable + fixed

@@ -6,63 +6,108 @@
 //! distance is below d always lie in the same or in neighbouring cells, even
 //! after rounding. Each cell hashes to one of a power-of-two number of buckets
 //! (at least twice the point count); a counting sort lays the point indices
-//! out bucket by bucket in flat arrays, ascending within a bucket — no
-//! allocation per cell, no hash map, cost linear in the number of points.
-//! A query visits the 27 cells around a point and keeps the points that are
-//! really in the visited cell (several cells may share a bucket, so no point is
-//! seen twice) and closer than d.
+//! out bucket by bucket in flat arrays, and a bucket's entries are then
+//! ordered by cell and index, so each occupied cell is one contiguous run —
+//! no allocation per cell, no hash map, cost linear in the number of points.
+//!
+//! The all-pairs search walks the runs: pairs within a run, then pairs with
+//! the 13 neighbouring cells that come after it (a half stencil, so every pair
+//! is met once and each cell is looked up about 13 times instead of 27 times
+//! per point). A search around given points visits their 27 cells. Either way
+//! only points really in the visited cell count (several cells may share a
+//! bucket), and only those closer than d.
 //!
 //! Cell coordinates are computed in f64 and saturate at the i32 range: points
 //! more than ~2·10⁹ cells from the origin share boundary cells and are still
 //! found, only more slowly. Every result equals what the brute-force search
 //! [`brute_force_pairs`] returns, bit for bit and in the same order.
 
+use crate::parallel;
 use glam::Vec3;
 
 /// Relative enlargement of the cell over the search distance.
 const GUARD: f64 = 1.0 / 1024.0;
+
+/// The 13 neighbour offsets that come after (0, 0, 0) in (z, y, x) order.
+const FORWARD: [[i32; 3]; 13] = [
+    [1, 0, 0],
+    [-1, 1, 0],
+    [0, 1, 0],
+    [1, 1, 0],
+    [-1, -1, 1],
+    [0, -1, 1],
+    [1, -1, 1],
+    [-1, 0, 1],
+    [0, 0, 1],
+    [1, 0, 1],
+    [-1, 1, 1],
+    [0, 1, 1],
+    [1, 1, 1],
+];
 
 /// Reusable hash over a set of points.
 #[derive(Debug, Clone, Default)]
 pub struct SpatialHash {
     /// 1 / cell side [1/m], in f64.
     inv_cell: f64,
-    /// Squared search distance [m²].
-    d2: f32,
+    /// The reach the hash was built for [m].
+    reach: f32,
     /// Cell of each point.
     cells: Vec<[i32; 3]>,
+    /// Packed cell of each point ([`pack`]).
+    keys: Vec<u64>,
     /// `starts[b]..starts[b + 1]` is bucket b's range in `entries`.
     starts: Vec<u32>,
-    /// Point indices, bucket by bucket, ascending within a bucket.
+    /// Point indices, bucket by bucket, by cell key then index within a bucket.
     entries: Vec<u32>,
-    /// Bucket count − 1 (a power of two minus one).
-    mask: u64,
+    /// 64 − log2(bucket count).
+    shift: u32,
+    /// Per work chunk of the all-pairs search: its pairs.
+    chunk_pairs: Vec<Vec<(u32, u32)>>,
+}
+
+/// Entries per work chunk of the all-pairs search.
+const CHUNK: usize = 2048;
+
+/// The cell coordinates packed in 21 bits each. Cells a multiple of 2²¹
+/// apart share a key; that only adds candidates, which the distance test
+/// rejects.
+#[inline]
+fn pack(c: [i32; 3]) -> u64 {
+    const M: u64 = (1 << 21) - 1;
+    (c[0] as u32 as u64 & M) | (c[1] as u32 as u64 & M) << 21 | (c[2] as u32 as u64 & M) << 42
+}
+
+/// Fibonacci hashing: the high bits of the product with 2⁶⁴/φ are well mixed
+/// even for the runs of neighbouring cells a cloth occupies.
+#[inline]
+fn bucket(key: u64, shift: u32) -> usize {
+    (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> shift) as usize
 }
 
 #[inline]
-fn bucket(c: [i32; 3], mask: u64) -> usize {
-    let h = (c[0] as u32 as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
-        ^ (c[1] as u32 as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
-        ^ (c[2] as u32 as u64).wrapping_mul(0x1656_67B1_9E37_79F9);
-    ((h ^ (h >> 29)) & mask) as usize
+fn offset(c: [i32; 3], o: [i32; 3]) -> [i32; 3] {
+    [c[0].wrapping_add(o[0]), c[1].wrapping_add(o[1]), c[2].wrapping_add(o[2])]
 }
 
 impl SpatialHash {
-    /// Hashes `points` for searches of pairs closer than `distance` [m] (> 0).
-    pub fn build(&mut self, points: &[Vec3], distance: f32) {
+    /// Hashes `points` for searches of pairs closer than `reach` [m] (> 0).
+    pub fn build(&mut self, points: &[Vec3], reach: f32) {
         let n = points.len();
-        self.inv_cell = 1.0 / (distance as f64 * (1.0 + GUARD));
-        self.d2 = distance * distance;
+        self.inv_cell = 1.0 / (reach as f64 * (1.0 + GUARD));
+        self.reach = reach;
         let buckets = (2 * n).next_power_of_two().max(16);
-        self.mask = buckets as u64 - 1;
-        self.cells.clear();
+        self.shift = 64 - buckets.trailing_zeros();
         let inv = self.inv_cell;
         // `as i32` saturates (and maps NaN to 0), which keeps the hash total.
+        self.cells.clear();
         self.cells.extend(points.iter().map(|p| [p.x, p.y, p.z].map(|x| (x as f64 * inv).floor() as i32)));
+        self.keys.clear();
+        self.keys.extend(self.cells.iter().map(|&c| pack(c)));
         self.starts.clear();
         self.starts.resize(buckets + 1, 0);
-        for &c in &self.cells {
-            self.starts[bucket(c, self.mask) + 1] += 1;
+        for &k in &self.keys {
+            self.starts[bucket(k, self.shift) + 1] += 1;
         }
         for b in 0..buckets {
             self.starts[b + 1] += self.starts[b];
@@ -71,8 +116,8 @@ impl SpatialHash {
         self.entries.resize(n, 0);
         // Scatter with a moving cursor per bucket: `starts[b]` advances to the
         // end of bucket b, then the ranges are restored by shifting back.
-        for (i, &c) in self.cells.iter().enumerate() {
-            let b = bucket(c, self.mask);
+        for (i, &k) in self.keys.iter().enumerate() {
+            let b = bucket(k, self.shift);
             self.entries[self.starts[b] as usize] = i as u32;
             self.starts[b] += 1;
         }
@@ -80,20 +125,40 @@ impl SpatialHash {
             self.starts[b] = self.starts[b - 1];
         }
         self.starts[0] = 0;
+        // Entries are ascending within a bucket; a stable sort by key makes
+        // each cell one run and keeps indices ascending within it.
+        for b in 0..buckets {
+            let (lo, hi) = (self.starts[b] as usize, self.starts[b + 1] as usize);
+            if hi - lo > 1 {
+                let keys = &self.keys;
+                self.entries[lo..hi].sort_by_key(|&e| keys[e as usize]);
+            }
+        }
     }
 
-    /// Calls `f(j)` for every hashed point j ≠ i closer than the search
-    /// distance to point `i`, in a fixed but unspecified order.
+    /// The run of points in the cell with key `key` (possibly empty). Buckets
+    /// hold one or two cells as a rule, so a linear scan is the fastest.
     #[inline]
-    pub fn for_each_near(&self, points: &[Vec3], i: usize, mut f: impl FnMut(u32)) {
-        let (c, p) = (self.cells[i], points[i]);
+    fn run(&self, key: u64) -> &[u32] {
+        let b = bucket(key, self.shift);
+        let bucket = &self.entries[self.starts[b] as usize..self.starts[b + 1] as usize];
+        let Some(lo) = bucket.iter().position(|&e| self.keys[e as usize] == key) else { return &[] };
+        let len = bucket[lo..].iter().take_while(|&&e| self.keys[e as usize] == key).count();
+        &bucket[lo..lo + len]
+    }
+
+    /// Calls `f(j)` for every hashed point j ≠ i with |points[j] − points[i]|
+    /// < `distance`, in a fixed but unspecified order. `points` may differ
+    /// from the hashed points by at most (reach − distance) / 2 each.
+    #[inline]
+    pub fn for_each_near(&self, points: &[Vec3], i: usize, distance: f32, mut f: impl FnMut(u32)) {
+        debug_assert!(distance <= self.reach);
+        let (c, p, d2) = (self.cells[i], points[i], distance * distance);
         for dz in -1..=1 {
             for dy in -1..=1 {
                 for dx in -1..=1 {
-                    let cell = [c[0].wrapping_add(dx), c[1].wrapping_add(dy), c[2].wrapping_add(dz)];
-                    let b = bucket(cell, self.mask);
-                    for &j in &self.entries[self.starts[b] as usize..self.starts[b + 1] as usize] {
-                        if j as usize != i && self.cells[j as usize] == cell && (points[j as usize] - p).length_squared() < self.d2 {
+                    for &j in self.run(pack(offset(c, [dx, dy, dz]))) {
+                        if j as usize != i && (points[j as usize] - p).length_squared() < d2 {
                             f(j);
                         }
                     }
@@ -102,29 +167,81 @@ impl SpatialHash {
         }
     }
 
-    /// Every pair (i, j), i < j, closer than the search distance and accepted
-    /// by `keep(i, j)`, sorted, into `out` (cleared first). `points` must be
-    /// the points the hash was built from.
-    pub fn pairs(&self, points: &[Vec3], keep: impl Fn(u32, u32) -> bool, out: &mut Vec<(u32, u32)>) {
-        out.clear();
-        for i in 0..points.len() {
-            let first = out.len();
-            self.for_each_near(points, i, |j| {
-                if j as usize > i && keep(i as u32, j) {
-                    out.push((i as u32, j));
+    /// The pairs of the runs that start in entries `lo..hi`, unsorted, into `out`.
+    fn pairs_of_runs(&self, points: &[Vec3], lo: usize, hi: usize, d2: f32, keep: &impl Fn(u32, u32) -> bool, out: &mut Vec<(u32, u32)>) {
+        let key_at = |k: usize| self.keys[self.entries[k] as usize];
+        let n = self.entries.len();
+        let mut k = lo;
+        // A run that began in the previous chunk belongs to it.
+        while k > 0 && k < hi && key_at(k) == key_at(k - 1) {
+            k += 1;
+        }
+        let mut push = |i: u32, j: u32| {
+            if (points[j as usize] - points[i as usize]).length_squared() < d2 {
+                let pair = (i.min(j), i.max(j));
+                if keep(pair.0, pair.1) {
+                    out.push(pair);
                 }
-            });
-            out[first..].sort_unstable();
+            }
+        };
+        while k < hi {
+            let first = self.entries[k] as usize;
+            let key = self.keys[first];
+            let mut e = k + 1;
+            while e < n && key_at(e) == key {
+                e += 1;
+            }
+            let run = &self.entries[k..e];
+            for (a, &i) in run.iter().enumerate() {
+                for &j in &run[a + 1..] {
+                    push(i, j);
+                }
+            }
+            let c = self.cells[first];
+            for o in FORWARD {
+                for &j in self.run(pack(offset(c, o))) {
+                    for &i in run {
+                        push(i, j);
+                    }
+                }
+            }
+            k = e;
         }
     }
 
-    /// Every pair (i, j), i < j, closer than the search distance, accepted by
-    /// `keep`, with at least one end in `subset` (distinct indices), sorted and
-    /// without duplicates, into `out` (cleared first).
-    pub fn pairs_touching(&self, points: &[Vec3], subset: &[u32], keep: impl Fn(u32, u32) -> bool, out: &mut Vec<(u32, u32)>) {
+    /// Every pair (i, j), i < j, with |points[j] − points[i]| < `distance`
+    /// (at most the reach) and accepted by `keep(i, j)`, sorted, into `out`
+    /// (cleared first). `points` must be the hashed points. Chunks of cells
+    /// run in parallel; the final sort makes the result independent of them.
+    pub fn pairs(&mut self, points: &[Vec3], distance: f32, keep: impl Fn(u32, u32) -> bool + Sync, out: &mut Vec<(u32, u32)>) {
+        debug_assert!(distance <= self.reach);
+        let d2 = distance * distance;
+        let n = self.entries.len();
+        let chunks = n.div_ceil(CHUNK).max(1);
+        let mut bufs = std::mem::take(&mut self.chunk_pairs);
+        bufs.resize_with(chunks, Vec::new);
+        let this = &*self;
+        parallel::for_each_chunk(&mut bufs[..chunks], 1, |c, buf| {
+            buf[0].clear();
+            this.pairs_of_runs(points, c * CHUNK, ((c + 1) * CHUNK).min(n), d2, &keep, &mut buf[0]);
+        });
+        out.clear();
+        for b in &bufs[..chunks] {
+            out.extend_from_slice(b);
+        }
+        self.chunk_pairs = bufs;
+        out.sort_unstable();
+    }
+
+    /// Every pair (i, j), i < j, with |points[j] − points[i]| < `distance`,
+    /// accepted by `keep`, with at least one end in `subset` (distinct
+    /// indices), sorted and without duplicates, into `out` (cleared first).
+    /// `points` may differ from the hashed points by at most
+    /// (reach − distance) / 2 each.
+    pub fn pairs_touching(&self, points: &[Vec3], subset: &[u32], distance: f32, keep: impl Fn(u32, u32) -> bool, out: &mut Vec<(u32, u32)>) {
         out.clear();
         for &i in subset {
-            self.for_each_near(points, i as usize, |j| {
+            self.for_each_near(points, i as usize, distance, |j| {
                 let pair = (i.min(j), i.max(j));
                 if keep(pair.0, pair.1) {
                     out.push(pair);
