@@ -27,7 +27,20 @@ macro_rules! scene {
     };
 }
 
-pub const BUILTINS: &[Builtin] = &[scene!("hanging"), scene!("flag")];
+pub const BUILTINS: &[Builtin] = &[
+    scene!("hanging"),
+    scene!("flag"),
+    scene!("drape-on-sphere"),
+    scene!("table"),
+    scene!("pole"),
+    Builtin {
+        name: "mesh-drape",
+        text: include_str!("../../../scenes/mesh-drape.toml"),
+        files: &[("meshes/torus.obj", include_str!("../../../scenes/meshes/torus.obj"))],
+    },
+    scene!("pinned-middle"),
+    scene!("pinned-middle-no-self"),
+];
 
 pub fn find(name: &str) -> Option<&'static Builtin> {
     BUILTINS.iter().find(|b| b.name == name)

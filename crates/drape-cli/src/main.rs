@@ -6,10 +6,13 @@
 //! files the run wrote are removed.
 
 mod builtin;
+mod check;
 mod init;
 mod progress;
+mod report;
 mod run;
 mod scene_arg;
+mod torus;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -48,6 +51,16 @@ enum Command {
         #[arg(long)]
         force: bool,
     },
+    /// Inspect an OBJ mesh: vertices, triangles, non-finite values and pairs
+    /// of triangles (sharing no vertex) that intersect. Exit code 1 when it
+    /// finds non-finite values or intersections, 2 when the file is unusable.
+    Check {
+        /// The OBJ file.
+        file: PathBuf,
+    },
+    /// Write the torus mesh used by the mesh-drape scene.
+    #[command(hide = true)]
+    TorusObj(torus::TorusArgs),
 }
 
 /// How a command failed, which sets the exit code.
@@ -75,6 +88,8 @@ fn main() -> ExitCode {
             Ok(())
         }
         Command::Init { name, path, force } => init::init(&name, path, force),
+        Command::Check { file } => check::check(&file),
+        Command::TorusObj(args) => torus::torus_obj(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

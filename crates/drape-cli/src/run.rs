@@ -2,6 +2,7 @@
 
 use crate::Failure;
 use crate::progress::{FrameStatus, Progress};
+use crate::report::RunStats;
 use crate::scene_arg;
 use anyhow::{Context, anyhow};
 use clap::Args;
@@ -34,19 +35,13 @@ pub struct RunArgs {
     /// are bit-identical whatever the number.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     pub threads: Option<u32>,
+    /// Count the pairs of triangles that intersect each other (sharing no
+    /// vertex) after every frame, and report them per frame and at the end.
+    #[arg(long)]
+    pub check_intersections: bool,
     /// Print nothing but errors (no progress, no summary).
     #[arg(long, short)]
     pub quiet: bool,
-}
-
-/// What the summary reports, gathered over the run.
-struct Totals {
-    steps: u64,
-    /// Largest structural strain of any frame (dimensionless).
-    max_strain: f32,
-    /// Total and kinetic energy at the end [J].
-    energy: f64,
-    kinetic: f64,
 }
 
 pub fn run(args: RunArgs) -> Result<(), Failure> {
@@ -62,7 +57,7 @@ pub fn run(args: RunArgs) -> Result<(), Failure> {
     // Nothing is written before the scene and the folder are known to be good.
     let mut out = OutputDir::prepare(&dir).map_err(Failure::input)?;
     let start = Instant::now();
-    match simulate(&scene, format, &mut out, args.quiet) {
+    match simulate(&scene, format, &mut out, &args) {
         Ok(totals) => {
             if !args.quiet {
                 summary(&scene, format, &out, &totals, start.elapsed().as_secs_f64());
@@ -76,34 +71,34 @@ pub fn run(args: RunArgs) -> Result<(), Failure> {
     }
 }
 
-fn simulate(scene: &Scene, format: Format, out: &mut OutputDir, quiet: bool) -> anyhow::Result<Totals> {
+fn simulate(scene: &Scene, format: Format, out: &mut OutputDir, args: &RunArgs) -> anyhow::Result<RunStats> {
     let model = &scene.model;
     let t = scene.timing;
     let mut exporter = export::exporter(format, Layout::of(model), t.fps);
     let mut state = State::new(model);
     let mut solver = Solver::new(model, scene.solver);
     exporter.frame(out, 0, 0.0, &state.positions)?;
-    let progress = Progress::new(t.frames as u64, quiet);
-    let mut totals = Totals { steps: 0, max_strain: state.max_strain(model), energy: 0.0, kinetic: 0.0 };
+    let progress = Progress::new(t.frames as u64, args.quiet);
+    let mut stats = RunStats::new(model, &state, args.check_intersections);
     for frame in 1..=t.frames as usize {
-        let result = solver.frame(model, &mut state, t.frame_dt(), t.substeps);
-        if let Err(e) = result {
-            progress.finish();
-            return Err(anyhow!(e));
-        }
-        totals.steps = state.step;
-        totals.max_strain = totals.max_strain.max(state.max_strain(model));
+        let report = match solver.frame(model, &mut state, t.frame_dt(), t.substeps) {
+            Ok(r) => r,
+            Err(e) => {
+                progress.finish();
+                return Err(anyhow!(e));
+            }
+        };
+        let detail = stats.frame(frame as u64, model, &state, &report);
         exporter.frame(out, frame, state.time, &state.positions)?;
-        progress.frame(&FrameStatus { frame: frame as u64, time: state.time, steps: state.step, detail: String::new() });
+        progress.frame(&FrameStatus { frame: frame as u64, time: state.time, steps: state.step, detail });
     }
     progress.finish();
     exporter.finish(out)?;
-    totals.energy = state.total_energy(model);
-    totals.kinetic = state.kinetic_energy(model);
-    Ok(totals)
+    stats.finish(model, &state);
+    Ok(stats)
 }
 
-fn summary(scene: &Scene, format: Format, out: &OutputDir, t: &Totals, wall: f64) {
+fn summary(scene: &Scene, format: Format, out: &OutputDir, t: &RunStats, wall: f64) {
     let timing = scene.timing;
     println!(
         "{}: {} frames, {:.3} s simulated in {} steps of {:.4} ms ({})",
@@ -116,5 +111,8 @@ fn summary(scene: &Scene, format: Format, out: &OutputDir, t: &Totals, wall: f64
     );
     println!("wall time {:.2} s, {:.0} steps/s", wall, t.steps as f64 / wall.max(1e-9));
     println!("max strain {:.2} %, energy at the end {:.6} J (kinetic {:.6} J)", t.max_strain * 100.0, t.energy, t.kinetic);
+    for line in t.extra_lines() {
+        println!("{line}");
+    }
     println!("wrote {} {} file(s) to {}", out.written().len(), format.name().to_uppercase(), out.path().display());
 }

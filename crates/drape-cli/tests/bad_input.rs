@@ -164,3 +164,63 @@ fn bad_arguments_exit_2() {
     }
     assert!(files_under(&dir).is_empty());
 }
+
+const SPHERE: &str = "[[collider]]\nshape = \"sphere\"\nradius = 0.3\n";
+
+#[test]
+fn collider_with_an_open_mesh() {
+    let cup = "v 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nv 0 1 0\nv 1 1 0\nv 1 1 1\nv 0 1 1\nf 1 2 3 4\nf 1 5 6 2\nf 2 6 7 3\nf 3 7 8 4\nf 4 8 5 1\n";
+    let scene = format!("{GRID}[[collider]]\nshape = \"mesh\"\nmesh = \"cup.obj\"\n");
+    let e = fails("collider-open", &[("scene.toml", &scene), ("cup.obj", cup)], "scene.toml", 2);
+    assert!(e.contains("scene.toml:5:8: collider[0].mesh: ") && e.contains("cup.obj: the mesh is open"), "{e}");
+}
+
+#[test]
+fn collider_mesh_with_an_index_out_of_range() {
+    let tetra = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 9\n";
+    let scene = format!("{GRID}[[collider]]\nshape = \"mesh\"\nmesh = \"t.obj\"\n");
+    let e = fails("collider-index", &[("scene.toml", &scene), ("t.obj", tetra)], "scene.toml", 2);
+    assert!(e.contains("t.obj:8: vertex index 9 is out of range: the file has 4 vertices (the mesh of collider[0].mesh at scene.toml:5:8)"), "{e}");
+}
+
+#[test]
+fn collider_file_that_does_not_exist() {
+    let e = scene_fails("collider-missing", &format!("{GRID}[[collider]]\nshape = \"mesh\"\nmesh = \"nowhere/torus.obj\"\n"));
+    assert!(e.contains("scene.toml:5:8: collider[0].mesh: cannot read the mesh file `nowhere/torus.obj`"), "{e}");
+}
+
+#[test]
+fn collider_with_a_negative_radius_or_size() {
+    let e = scene_fails("collider-radius", &format!("{GRID}[[collider]]\nshape = \"sphere\"\nradius = -0.3\n"));
+    assert!(e.contains("scene.toml:5:10: collider[0].radius: expected a positive radius in metres, got -0.3"), "{e}");
+    let e = scene_fails("collider-size", &format!("{GRID}[[collider]]\nshape = \"box\"\nhalf_extents = [0.5, -0.1, 0.5]\n"));
+    assert!(e.contains("scene.toml:5:16: collider[0].half_extents: expected three positive half extents in metres"), "{e}");
+}
+
+#[test]
+fn collider_with_negative_friction() {
+    let e = scene_fails("collider-mu", &format!("{GRID}{SPHERE}response = \"friction\"\nmu = -0.2\n"));
+    assert!(e.contains("scene.toml:7:6: collider[0].mu: expected a non-negative friction coefficient, got -0.2"), "{e}");
+}
+
+#[test]
+fn self_collision_with_a_negative_radius() {
+    let e = scene_fails("marble-radius", &format!("{GRID}[self_collision]\nradius = -0.01\n"));
+    assert!(e.contains("scene.toml:4:10: self_collision.radius: expected a positive radius in metres, got -0.01"), "{e}");
+}
+
+#[test]
+fn self_collision_with_restitution_outside_0_1() {
+    for (value, col) in [("1.5", 15), ("-0.1", 15)] {
+        let e = scene_fails("marble-restitution", &format!("{GRID}[self_collision]\nvelocity = \"bounce\"\nrestitution = {value}\n"));
+        assert!(e.contains(&format!("scene.toml:5:{col}: self_collision.restitution: expected a coefficient in [0, 1], got {value}")), "{e}");
+    }
+}
+
+#[test]
+fn self_collision_with_an_unknown_response_name() {
+    let e = scene_fails("marble-response", &format!("{GRID}[self_collision]\nresponse = \"bounce-back\"\n"));
+    assert!(e.contains("scene.toml:4:12: self_collision.response: expected one of back-up, separate, got \"bounce-back\""), "{e}");
+    let e = scene_fails("collider-response", &format!("{GRID}{SPHERE}response = \"glue\"\n"));
+    assert!(e.contains("scene.toml:6:12: collider[0].response: unknown variant `glue`, expected one of `stick`, `slide`, `friction`"), "{e}");
+}

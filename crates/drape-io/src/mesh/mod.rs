@@ -5,7 +5,7 @@ mod obj_read;
 mod obj_write;
 
 pub use normals::vertex_normals;
-pub use obj_read::{parse_obj, read_obj};
+pub use obj_read::{ObjFindings, parse_obj, parse_obj_for_check, read_obj};
 pub use obj_write::{ObjGroup, write_obj};
 
 use glam::Vec3;

@@ -16,6 +16,27 @@ pub fn read_obj(path: &Path) -> Result<TriangleMesh, MeshError> {
 
 /// Parses OBJ text; `file` is used in error messages only.
 pub fn parse_obj(file: &str, text: &str) -> Result<TriangleMesh, MeshError> {
+    parse(file, text, false).map(|(mesh, _)| mesh)
+}
+
+/// What [`parse_obj_for_check`] found besides the mesh.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct ObjFindings {
+    /// Vertices with a NaN or infinite coordinate (kept as they are).
+    pub non_finite_vertices: usize,
+    /// Faces that use a vertex twice (kept; their triangles are degenerate).
+    pub repeated_vertex_faces: usize,
+}
+
+/// Parses OBJ text for inspection: non-finite coordinates and faces that
+/// repeat a vertex are kept and counted instead of refused. Everything else
+/// (syntax, index range, no faces) is an error as in [`parse_obj`].
+pub fn parse_obj_for_check(file: &str, text: &str) -> Result<(TriangleMesh, ObjFindings), MeshError> {
+    parse(file, text, true)
+}
+
+fn parse(file: &str, text: &str, lenient: bool) -> Result<(TriangleMesh, ObjFindings), MeshError> {
+    let mut found = ObjFindings::default();
     let err = |line: usize, message: String| MeshError::Invalid {
         location: Location { file: file.to_string(), line, column: None },
         message,
@@ -39,10 +60,13 @@ pub fn parse_obj(file: &str, text: &str) -> Result<TriangleMesh, MeshError> {
                 let mut p = [0.0f32; 3];
                 for (k, tok) in coords.iter().enumerate() {
                     let x: f32 = tok.parse().map_err(|_| err(line, format!("expected a number for vertex coordinate {}, got `{tok}`", k + 1)))?;
-                    if !x.is_finite() {
+                    if !x.is_finite() && !lenient {
                         return Err(err(line, format!("vertex coordinate {} is not a finite number: `{tok}`", k + 1)));
                     }
                     p[k] = x;
+                }
+                if !Vec3::from(p).is_finite() {
+                    found.non_finite_vertices += 1;
                 }
                 mesh.positions.push(Vec3::from(p));
             }
@@ -78,18 +102,23 @@ pub fn parse_obj(file: &str, text: &str) -> Result<TriangleMesh, MeshError> {
         return Err(err(last_line, "the file has no faces (`f` lines): a mesh needs at least one triangle".into()));
     }
     let count = mesh.positions.len() as i64;
+    let mut last_face_line = 0;
     for (tri, line) in faces {
         for &i in &tri {
             if i >= count {
                 return Err(err(line, format!("vertex index {} is out of range: the file has {count} vertices", i + 1)));
             }
         }
-        if tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] {
+        if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) && !lenient {
             return Err(err(line, format!("the face uses vertex {} twice", if tri[0] == tri[1] || tri[0] == tri[2] { tri[0] + 1 } else { tri[1] + 1 })));
+        }
+        if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) && line != last_face_line {
+            found.repeated_vertex_faces += 1;
+            last_face_line = line;
         }
         mesh.triangles.push(tri.map(|i| i as u32));
     }
-    Ok(mesh)
+    Ok((mesh, found))
 }
 
 #[cfg(test)]
@@ -112,6 +141,16 @@ mod tests {
     fn negative_indices_count_back_from_the_last_vertex() {
         let m = parse_obj("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 5 5 5\nf -4 -3 -1\n").unwrap();
         assert_eq!(m.triangles, vec![[0, 1, 2], [0, 1, 3]]);
+    }
+
+    #[test]
+    fn the_check_parse_keeps_and_counts_what_the_strict_one_refuses() {
+        let text = "v 0 0 0\nv 1 nan 0\nv 0 1 0\nv 0 0 inf\nf 1 2 3\nf 1 1 3 4\n";
+        let (m, found) = parse_obj_for_check("m.obj", text).unwrap();
+        assert_eq!(found, ObjFindings { non_finite_vertices: 2, repeated_vertex_faces: 1 });
+        assert_eq!(m.triangles.len(), 3);
+        assert!(m.positions[1].y.is_nan());
+        assert!(parse_obj_for_check("m.obj", "v 0 0 0\nf 1 2 3\n").is_err(), "out of range is still an error");
     }
 
     #[test]

@@ -22,7 +22,7 @@ pub enum Failure {
     Mesh { path: String, error: MeshError },
 }
 
-fn field(path: impl Into<String>, message: impl Into<String>) -> Failure {
+pub(super) fn field(path: impl Into<String>, message: impl Into<String>) -> Failure {
     Failure::Field { path: path.into(), message: message.into() }
 }
 
@@ -60,8 +60,16 @@ pub struct Converted {
     pub timing: Timing,
 }
 
-fn v3(v: Option<V3>, default: Vec3) -> Vec3 {
+pub(super) fn v3(v: Option<V3>, default: Vec3) -> Vec3 {
     v.map(Vec3::from).unwrap_or(default)
+}
+
+/// One degree [rad].
+pub(super) const DEGREE: f32 = std::f32::consts::PI / 180.0;
+
+/// A rotation written as a rotation vector in degrees (axis × angle); none is the identity.
+pub(super) fn rotation_degrees(v: Option<V3>) -> Quat {
+    Quat::from_scaled_axis(v3(v, Vec3::ZERO) * DEGREE)
 }
 
 pub fn convert(file: &SceneFile, files: &dyn SceneFiles) -> Result<Converted, Failure> {
@@ -70,6 +78,10 @@ pub fn convert(file: &SceneFile, files: &dyn SceneFiles) -> Result<Converted, Fa
     for (i, c) in file.cloth.iter().enumerate() {
         builder = builder.cloth(cloth(c, i, files)?);
     }
+    for (i, c) in file.collider.iter().enumerate() {
+        builder = builder.collider(super::collider::collider(c, i, files)?);
+    }
+    builder = builder.self_collision(super::self_collision::settings(file.self_collision.as_ref())?);
     Ok(Converted { builder, solver, timing })
 }
 
@@ -84,6 +96,12 @@ fn simulation(s: &SimulationSection) -> Result<(SolverSettings, Timing), Failure
             return Err(field("simulation.max_stretch", format!("expected a ratio greater than 1, got {x}")));
         }
         solver.max_stretch = x;
+    }
+    if let Some(n) = s.collision_passes {
+        if n == 0 {
+            return Err(field("simulation.collision_passes", "expected at least 1 pass, got 0"));
+        }
+        solver.collision_passes = n;
     }
     let mut t = Timing::default();
     if let Some(fps) = s.fps {
@@ -206,7 +224,7 @@ fn pin_spec(pin: &PinSection, p: &str) -> Result<PinSpec, Failure> {
                 .map(|k| Keyframe {
                     time: k.time,
                     translation: v3(k.translation, Vec3::ZERO),
-                    rotation: Quat::from_scaled_axis(v3(k.rotation, Vec3::ZERO) * (std::f32::consts::PI / 180.0)),
+                    rotation: rotation_degrees(k.rotation),
                 })
                 .collect(),
             pivot: pin.pivot.map(Vec3::from),

@@ -4,10 +4,12 @@
 //! included, and reports the first problem with its file, line, column and
 //! field path.
 
+mod collider;
 mod convert;
 mod document;
 mod files;
 mod schema;
+mod self_collision;
 
 pub use convert::Timing;
 pub use files::{DirFiles, EmbeddedFiles, SceneFiles};
@@ -99,3 +101,5 @@ fn model_error_message(e: &ModelError) -> String {
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod collider_tests;

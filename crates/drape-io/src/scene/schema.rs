@@ -21,6 +21,9 @@ pub struct SceneFile {
     #[serde(default)]
     pub cloth: Vec<ClothSection>,
     #[serde(default)]
+    pub collider: Vec<ColliderSection>,
+    pub self_collision: Option<SelfCollisionSection>,
+    #[serde(default)]
     pub output: OutputSection,
 }
 
@@ -37,6 +40,8 @@ pub struct SimulationSection {
     pub frames: Option<u32>,
     /// Blow-up guard: largest spring length / rest length.
     pub max_stretch: Option<f32>,
+    /// Sweeps of the cloth–object response per step.
+    pub collision_passes: Option<u32>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -155,4 +160,101 @@ pub struct OutputSection {
     pub format: Option<crate::export::Format>,
     /// Output folder, relative to the current directory.
     pub dir: Option<String>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ShapeName {
+    Sphere,
+    Plane,
+    Box,
+    Cylinder,
+    Capsule,
+    Mesh,
+}
+
+impl ShapeName {
+    pub fn name(self) -> &'static str {
+        match self {
+            ShapeName::Sphere => "sphere",
+            ShapeName::Plane => "plane",
+            ShapeName::Box => "box",
+            ShapeName::Cylinder => "cylinder",
+            ShapeName::Capsule => "capsule",
+            ShapeName::Mesh => "mesh",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ResponseName {
+    Stick,
+    #[default]
+    Slide,
+    Friction,
+}
+
+/// A solid object (`[[collider]]`).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ColliderSection {
+    pub name: Option<String>,
+    pub shape: ShapeName,
+    /// [m]: sphere, cylinder, capsule.
+    pub radius: Option<f32>,
+    /// [m]: cylinder, capsule.
+    pub half_height: Option<f32>,
+    /// [m]: box.
+    pub half_extents: Option<V3>,
+    /// OBJ file relative to the scene: mesh.
+    pub mesh: Option<String>,
+    pub pose: Option<PoseSection>,
+    /// [m/s]
+    pub velocity: Option<V3>,
+    /// [degrees/s], a rotation-rate vector.
+    pub angular_velocity: Option<V3>,
+    pub keyframes: Option<Vec<PoseKeyframeSection>>,
+    pub response: Option<ResponseName>,
+    /// Coulomb friction coefficient (dimensionless).
+    pub mu: Option<f32>,
+    /// [m]
+    pub thickness: Option<f32>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PoseSection {
+    /// [m]
+    pub translation: Option<V3>,
+    /// Rotation vector in degrees.
+    pub rotation: Option<V3>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PoseKeyframeSection {
+    /// [s]
+    pub time: f32,
+    /// [m]
+    pub translation: Option<V3>,
+    /// Rotation vector in degrees.
+    pub rotation: Option<V3>,
+}
+
+/// Marble cloth–cloth collisions (`[self_collision]`).
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SelfCollisionSection {
+    pub enabled: Option<bool>,
+    /// Marble radius [m].
+    pub radius: Option<f32>,
+    /// Marble radius as a multiple of the mean rest edge length.
+    pub radius_factor: Option<f32>,
+    pub exemption: Option<String>,
+    pub response: Option<String>,
+    pub max_iterations: Option<u32>,
+    pub iterations: Option<u32>,
+    pub velocity: Option<String>,
+    pub restitution: Option<f32>,
 }

@@ -42,6 +42,7 @@ fps = 24
 substeps = 10
 frames = 7
 max_stretch = 3
+collision_passes = 2
 [forces]
 gravity = [0, 0, -9.8]
 drag = 0.5
@@ -66,7 +67,7 @@ dir = "somewhere"
     let s = load(text).unwrap();
     assert_eq!(s.description, "all of it");
     assert_eq!(s.solver.integrator, drape::Integrator::Rk4);
-    assert_eq!(s.solver.max_stretch, 3.0);
+    assert_eq!((s.solver.max_stretch, s.solver.collision_passes), (3.0, 2));
     assert_eq!(s.timing, Timing { fps: 24.0, substeps: 10, frames: 7 });
     assert_eq!(s.model.forces.gravity, Vec3::new(0.0, 0.0, -9.8));
     assert_eq!((s.model.forces.drag, s.model.forces.aero_coefficient, s.model.forces.air_density), (0.5, 1.1, 1.0));

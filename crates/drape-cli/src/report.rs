@@ -1,0 +1,110 @@
+//! What `drape run` tells about each frame and the whole run: strain and
+//! energy, and where the scene has them, contacts with colliders, marble
+//! overlaps and self-intersections.
+
+use drape::{Model, State, StepReport};
+
+/// Per-frame facts gathered over a run.
+#[derive(Default)]
+pub struct RunStats {
+    colliders: bool,
+    marbles: bool,
+    intersections: bool,
+    pub steps: u64,
+    /// Largest structural strain of any frame (dimensionless).
+    pub max_strain: f32,
+    /// Most vertices in contact in a frame (at its last step).
+    max_contacts: u32,
+    /// Deepest penetration found before the response [m].
+    max_penetration: f32,
+    /// Most vertices left inside a collider after the response.
+    max_still_inside: u32,
+    /// Most overlapping marble pairs found in a step.
+    max_marble_pairs: u32,
+    /// Overlapping pairs left after the last step.
+    last_remaining_pairs: u32,
+    /// Self-intersecting triangle pairs: at the last frame, the most and where.
+    last_intersections: usize,
+    max_intersections: (usize, u64),
+    /// Total and kinetic energy at the end [J].
+    pub energy: f64,
+    pub kinetic: f64,
+}
+
+impl RunStats {
+    pub fn new(model: &Model, state: &State, check_intersections: bool) -> RunStats {
+        let mut s = RunStats {
+            colliders: !model.colliders.is_empty(),
+            marbles: model.self_collision.is_some(),
+            intersections: check_intersections,
+            max_strain: state.max_strain(model),
+            ..RunStats::default()
+        };
+        if check_intersections {
+            s.last_intersections = drape::intersect::count_self_intersections(&state.positions, &model.triangles);
+            s.max_intersections = (s.last_intersections, 0);
+        }
+        s
+    }
+
+    /// Records a frame; returns its one-line facts for the progress output
+    /// (empty when the scene has nothing beyond the basics).
+    pub fn frame(&mut self, frame: u64, model: &Model, state: &State, r: &StepReport) -> String {
+        self.steps = state.step;
+        self.max_strain = self.max_strain.max(state.max_strain(model));
+        let mut parts = Vec::new();
+        if self.colliders {
+            let c = &r.contacts;
+            self.max_contacts = self.max_contacts.max(c.contacts);
+            self.max_penetration = self.max_penetration.max(c.max_penetration);
+            self.max_still_inside = self.max_still_inside.max(c.still_inside);
+            parts.push(format!("contacts {}  max penetration {:.3} mm  still inside {}", c.contacts, c.max_penetration * 1e3, c.still_inside));
+        }
+        if self.marbles {
+            let m = &r.marbles;
+            self.max_marble_pairs = self.max_marble_pairs.max(m.overlapping_pairs);
+            self.last_remaining_pairs = m.remaining_pairs;
+            parts.push(format!("marble overlaps {} (moved {}, left {})", m.overlapping_pairs, m.moved, m.remaining_pairs));
+        }
+        if self.intersections {
+            let n = drape::intersect::count_self_intersections(&state.positions, &model.triangles);
+            self.last_intersections = n;
+            if n > self.max_intersections.0 {
+                self.max_intersections = (n, frame);
+            }
+            parts.push(format!("self-intersections {n}"));
+        }
+        parts.join("  ")
+    }
+
+    pub fn finish(&mut self, model: &Model, state: &State) {
+        self.energy = state.total_energy(model);
+        self.kinetic = state.kinetic_energy(model);
+    }
+
+    /// Summary lines beyond the basics.
+    pub fn extra_lines(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        if self.colliders {
+            out.push(format!(
+                "contacts: at most {} vertices in a frame, deepest penetration before the response {:.3} mm, at most {} vertices still inside after it",
+                self.max_contacts,
+                self.max_penetration * 1e3,
+                self.max_still_inside
+            ));
+        }
+        if self.marbles {
+            out.push(format!(
+                "marbles: at most {} overlapping pairs found in a step, {} left after the last step",
+                self.max_marble_pairs, self.last_remaining_pairs
+            ));
+        }
+        if self.intersections {
+            out.push(format!(
+                "self-intersecting triangle pairs: {} at the end, at most {} (frame {})",
+                self.last_intersections, self.max_intersections.0, self.max_intersections.1
+            ));
+        }
+        out
+    }
+}
