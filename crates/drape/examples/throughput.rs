@@ -18,9 +18,18 @@ fn main() {
     let z = 0.05 * std::f32::consts::SQRT_2;
     spec.damping = Damping { structural: z, shear: z, bend: z };
     spec.pins = vec![PinSpec::fixed(PinSelector::Corners(vec![Corner::I0J0, Corner::INJ0]))];
+    let sphere = drape::collide::Collider::fixed(
+        "ball",
+        drape::collide::Shape::Sphere { radius: 0.3 },
+        drape::collide::Pose::at(Vec3::new(0.0, -0.35, -0.45)),
+        drape::collide::Response::Slide,
+        "collider[0]",
+    )
+    .unwrap();
     let model = ModelBuilder::new()
         .forces(ForceParams { gravity: Vec3::new(0.0, 0.0, -9.81), drag: 0.2, ..ForceParams::default() })
         .cloth(spec)
+        .collider(sphere)
         .build()
         .unwrap();
     let dt = (1.0 / 6000.0) * (64.0 / n as f32).min(1.0);

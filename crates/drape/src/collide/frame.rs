@@ -14,6 +14,9 @@ pub(super) struct Frame {
     pos1: Vec3,
     /// The pose differs between the two ends of the step.
     moving: bool,
+    /// The end-of-step rotation is the identity (most static colliders), so
+    /// the world↔local maps are plain translations.
+    unrotated: bool,
     /// 1 / step length [1/s].
     inv_dt: f32,
 }
@@ -28,6 +31,7 @@ impl Default for Frame {
             inv_rot1: Quat::IDENTITY,
             pos1: Vec3::ZERO,
             moving: false,
+            unrotated: true,
             inv_dt: 0.0,
         }
     }
@@ -44,6 +48,7 @@ impl Frame {
             inv_rot1: b.rotation.inverse(),
             pos1: b.translation,
             moving: a != b,
+            unrotated: b.rotation == Quat::IDENTITY,
             inv_dt: if t1 > t0 { (1.0 / (t1 - t0)) as f32 } else { 0.0 },
         }
     }
@@ -51,19 +56,19 @@ impl Frame {
     /// World point → collider frame at the end of the step.
     #[inline]
     pub fn local(&self, x: Vec3) -> Vec3 {
-        self.inv_rot1 * (x - self.pos1)
+        if self.unrotated { x - self.pos1 } else { self.inv_rot1 * (x - self.pos1) }
     }
 
     /// Collider frame at the end of the step → world.
     #[inline]
     pub fn world(&self, p: Vec3) -> Vec3 {
-        self.pos1 + self.rot1 * p
+        if self.unrotated { self.pos1 + p } else { self.pos1 + self.rot1 * p }
     }
 
     /// A collider-frame direction in the world at the end of the step.
     #[inline]
     pub fn rotate(&self, n: Vec3) -> Vec3 {
-        self.rot1 * n
+        if self.unrotated { n } else { self.rot1 * n }
     }
 
     /// Where a point at `s` at the start of the step is at its end if it

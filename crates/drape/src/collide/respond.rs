@@ -35,14 +35,33 @@ pub fn respond(model: &Model, start: &[Vec3], state: &mut State, t0: f64, t1: f6
         &heap
     };
     let passes = passes.max(1);
-    let vertices = state.positions.iter_mut().zip(state.velocities.iter_mut()).zip(start).zip(&model.inv_mass);
-    for (((x, v), &s), &w) in vertices {
-        if w != 0.0 {
-            resolve_vertex(colliders, frames, passes, s, x, v, &mut stats);
+    // Vertices are independent: chunks in parallel, their statistics combined
+    // in chunk order (sums and maxima, so the totals do not depend on threads).
+    let n = state.positions.len();
+    let mut parts = [ContactStats::default(); MAX_CHUNKS];
+    let chunk = n.div_ceil(MAX_CHUNKS).max(MIN_CHUNK);
+    let chunks = n.div_ceil(chunk);
+    crate::parallel::for_each_chunk2_with(&mut state.positions, &mut state.velocities, chunk, &mut parts[..chunks], |k, xs, vs, part| {
+        let first = k * chunk;
+        let vertices = xs.iter_mut().zip(vs.iter_mut()).zip(&start[first..]).zip(&model.inv_mass[first..]);
+        for (((x, v), &s), &w) in vertices {
+            if w != 0.0 {
+                resolve_vertex(colliders, frames, passes, s, x, v, part);
+            }
         }
+    });
+    for p in &parts[..chunks] {
+        stats.contacts += p.contacts;
+        stats.max_penetration = stats.max_penetration.max(p.max_penetration);
+        stats.still_inside += p.still_inside;
     }
     stats
 }
+
+/// Work items of the parallel sweep: at most this many...
+const MAX_CHUNKS: usize = 64;
+/// ...of at least this many vertices.
+const MIN_CHUNK: usize = 1024;
 
 /// Up to `passes` sweeps over the colliders for one free vertex.
 #[inline]
