@@ -122,3 +122,27 @@ pub(crate) fn check_finite(frame: usize, positions: &[Vec3]) -> Result<(), Expor
 pub fn frame_file_name(index: usize, extension: &str) -> String {
     format!("frame_{index:04}.{extension}")
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn no_exporter_writes_a_non_finite_frame() {
+        let layout = Layout { cloths: vec![ClothLayout { name: "c".into(), vertices: 0..3, triangles: vec![[0, 1, 2]] }] };
+        let dir = std::env::temp_dir().join(format!("drape-io-nonfinite-{}", std::process::id()));
+        let mut out = OutputDir::prepare(&dir).unwrap();
+        let good = [Vec3::ZERO, Vec3::X, Vec3::Y];
+        let bad = [Vec3::ZERO, Vec3::new(f32::NAN, 0.0, 0.0), Vec3::Y];
+        for format in [Format::Obj, Format::Ply, Format::Glb] {
+            let mut e = exporter(format, layout.clone(), 30.0);
+            e.frame(&mut out, 0, 0.0, &good).unwrap();
+            let err = e.frame(&mut out, 1, 0.1, &bad).unwrap_err();
+            assert!(matches!(err, ExportError::NonFinite { frame: 1, vertex: 1 }), "{format:?}: {err}");
+        }
+        let names: Vec<String> = std::fs::read_dir(&dir).unwrap().flatten().map(|e| e.file_name().to_string_lossy().into_owned()).collect();
+        assert!(names.iter().all(|n| n.starts_with("frame_0000.")), "only frame 0 was written: {names:?}");
+        out.abort();
+        let _ = std::fs::remove_dir(&dir);
+    }
+}
