@@ -1,0 +1,84 @@
+//! The two scenes of the peer benchmarks (`shared/peers/common.py`), built
+//! with exactly their parameters: a 1 m × 1 m, 1 kg cloth of N × N vertices,
+//! flat at z = 0 over x, y ∈ [−0.5, 0.5], z up, g = −9.81; structural and
+//! shear k = 1000 N/m, bend k = 250 N/m, dashpot ratio 0.05 of the vertex
+//! mass (drape's ratio refers to the reduced mass of a spring's two ends, so
+//! it is 0.05·√2 here to give the peers' dashpot coefficient), drag 0.2 /s,
+//! symplectic Euler, dt = (1/6000)·min(1, 64/N).
+//! Scene 1: pinned at (−0.5, −0.5, 0) and (0.5, −0.5, 0), sphere centre
+//! (0, −0.35, −0.45), radius 0.3, vertex-only closest-point response.
+//! Scene 2: pinned at grid (N/2 − N/8, N/2) and (N/2 + N/8, N/2), no sphere.
+//!
+//! Shared by `benches/step.rs` and `examples/peer_scene.rs` (through `#[path]`).
+#![allow(dead_code)]
+
+use drape::collide::{Collider, Pose, Response, Shape};
+use drape::self_collision::{MarbleResponse, MarbleSettings};
+use drape::*;
+
+pub const SPHERE_CENTRE: Vec3 = Vec3::new(0.0, -0.35, -0.45);
+pub const SPHERE_RADIUS: f32 = 0.3;
+
+/// How scene 2 handles cloth–cloth contact.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Marbles {
+    Off,
+    BackUp,
+    Separate,
+}
+
+impl Marbles {
+    pub fn parse(s: &str) -> Option<Marbles> {
+        match s {
+            "off" => Some(Marbles::Off),
+            "back-up" | "backup" => Some(Marbles::BackUp),
+            "separate" => Some(Marbles::Separate),
+            _ => None,
+        }
+    }
+}
+
+/// The peers' time step for an N × N cloth [s].
+pub fn dt(n: u32) -> f32 {
+    (1.0 / 6000.0) * (64.0 / n as f32).min(1.0)
+}
+
+pub fn pinned(n: u32, scene: u32) -> Vec<u32> {
+    if scene == 1 {
+        vec![0, n - 1]
+    } else {
+        let (mid, d) = (n / 2, (n / 8).max(1));
+        vec![mid * n + (mid - d), mid * n + (mid + d)]
+    }
+}
+
+pub fn model(scene: u32, n: u32, marbles: Marbles) -> Model {
+    let mut grid = GridSpec::new(1.0, 1.0, n, n);
+    grid.origin = Vec3::new(-0.5, -0.5, 0.0);
+    grid.u = Vec3::X;
+    grid.v = Vec3::Y;
+    let mut spec = ClothSpec::grid(grid);
+    spec.mass = MassSpec::Total(1.0);
+    spec.stiffness = StiffnessSet {
+        structural: Stiffness::PerSpring(1000.0),
+        shear: Stiffness::PerSpring(1000.0),
+        bend: Stiffness::PerSpring(250.0),
+    };
+    let z = 0.05 * std::f32::consts::SQRT_2;
+    spec.damping = Damping { structural: z, shear: z, bend: z };
+    spec.pins = vec![PinSpec::fixed(PinSelector::Vertices(pinned(n, scene)))];
+    let mut b = ModelBuilder::new()
+        .forces(ForceParams { gravity: Vec3::new(0.0, 0.0, -9.81), drag: 0.2, ..ForceParams::default() })
+        .cloth(spec);
+    if scene == 1 {
+        let ball = Collider::fixed("ball", Shape::Sphere { radius: SPHERE_RADIUS }, Pose::at(SPHERE_CENTRE), Response::Slide, "collider[0]")
+            .expect("the benchmark sphere is valid");
+        b = b.collider(ball);
+    }
+    let settings = match marbles {
+        Marbles::Off => None,
+        Marbles::BackUp => Some(MarbleSettings::default()),
+        Marbles::Separate => Some(MarbleSettings::default().with_response(MarbleResponse::Separate { iterations: MarbleResponse::DEFAULT_SEPARATE_ITERATIONS })),
+    };
+    b.self_collision(settings).build().expect("the benchmark scenes are valid")
+}

@@ -1,0 +1,67 @@
+//! `cargo bench -p drape --bench step`: one solver step of the peer
+//! benchmark scenes at several resolutions, with and without marbles, and the
+//! collision response and self-intersection check alone.
+
+#[path = "common/peer_scenes.rs"]
+mod peer_scenes;
+
+use divan::Bencher;
+use drape::*;
+use peer_scenes::Marbles;
+
+fn main() {
+    divan::main();
+}
+
+/// A solver and a state of scene `scene`, advanced `warm` steps so the cloth is in contact.
+fn setup(scene: u32, n: u32, marbles: Marbles, warm: u32) -> (Model, State, Solver) {
+    let model = peer_scenes::model(scene, n, marbles);
+    let mut state = State::new(&model);
+    let mut solver = Solver::new(&model, SolverSettings::default());
+    for _ in 0..warm {
+        solver.step(&model, &mut state, peer_scenes::dt(n)).expect("stable");
+    }
+    (model, state, solver)
+}
+
+#[divan::bench(args = [32, 64, 128, 256, 512], sample_count = 20)]
+fn scene1_step(b: Bencher, n: u32) {
+    let (model, mut state, mut solver) = setup(1, n, Marbles::Off, 200);
+    let dt = peer_scenes::dt(n);
+    b.counter(divan::counter::ItemsCount::new(n * n)).bench_local(|| solver.step(&model, &mut state, dt).expect("stable"));
+}
+
+#[divan::bench(args = [32, 64, 128, 256, 512], sample_count = 10)]
+fn scene2_step_back_up(b: Bencher, n: u32) {
+    let (model, mut state, mut solver) = setup(2, n, Marbles::BackUp, 200);
+    let dt = peer_scenes::dt(n);
+    b.counter(divan::counter::ItemsCount::new(n * n)).bench_local(|| solver.step(&model, &mut state, dt).expect("stable"));
+}
+
+#[divan::bench(args = [64, 128, 256], sample_count = 10)]
+fn scene2_step_separate(b: Bencher, n: u32) {
+    let (model, mut state, mut solver) = setup(2, n, Marbles::Separate, 200);
+    let dt = peer_scenes::dt(n);
+    b.counter(divan::counter::ItemsCount::new(n * n)).bench_local(|| solver.step(&model, &mut state, dt).expect("stable"));
+}
+
+/// The cloth–object response alone, on a cloth lying on the sphere.
+#[divan::bench(args = [128, 512], sample_count = 20)]
+fn collision_response(b: Bencher, n: u32) {
+    let (model, state, _) = setup(1, n, Marbles::Off, 2000);
+    let start = state.positions.clone();
+    // Sink every vertex 1 mm so a good share are inside the sphere.
+    let sunk: Vec<Vec3> = state.positions.iter().map(|p| *p - Vec3::new(0.0, 0.0, 1e-3)).collect();
+    b.counter(divan::counter::ItemsCount::new(n * n)).bench_local(|| {
+        let mut s = state.clone();
+        s.positions.copy_from_slice(&sunk);
+        collide::respond(&model, &start, &mut s, 0.0, peer_scenes::dt(n) as f64, 4)
+    });
+}
+
+/// The exact self-intersection check on the final mesh of scene 2 without marbles.
+#[divan::bench(args = [64, 128], sample_count = 10)]
+fn self_intersection_check(b: Bencher, n: u32) {
+    let (model, state, _) = setup(2, n, Marbles::Off, 3000);
+    b.counter(divan::counter::ItemsCount::new(model.triangles.len())).bench_local(|| intersect::count_self_intersections(&state.positions, &model.triangles));
+}

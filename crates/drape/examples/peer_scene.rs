@@ -1,0 +1,86 @@
+//! Runs a scene of the peer benchmarks and prints one JSON line in the
+//! peers' format (see `shared/peers/`), so `bench/peers.sh` can put drape in
+//! the same table. Example:
+//! `cargo run --release -p drape --example peer_scene -- --scene 1 --n 128 --threads 2 --substeps 2000`
+//! Options: --scene 1|2, --n N, --threads T, --substeps S, --sim-time T [s]
+//! (overrides --substeps), --warmup W, --marbles off|back-up|separate
+//! (scene 2, default back-up), --obj FILE (final mesh), --json FILE (append).
+
+#[path = "../benches/common/peer_scenes.rs"]
+mod peer_scenes;
+
+use drape::*;
+use peer_scenes::Marbles;
+use std::io::Write;
+use std::time::Instant;
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let opt = |name: &str| args.iter().position(|a| a == name).and_then(|i| args.get(i + 1)).cloned();
+    let num = |name: &str, default: f64| opt(name).map(|s| s.parse::<f64>().unwrap_or_else(|_| panic!("{name}: expected a number, got {s}"))).unwrap_or(default);
+    let scene = num("--scene", 1.0) as u32;
+    let n = num("--n", 64.0) as u32;
+    let threads = num("--threads", 2.0) as usize;
+    let warmup = num("--warmup", 20.0) as u64;
+    let marbles = if scene == 2 { Marbles::parse(&opt("--marbles").unwrap_or("back-up".into())).expect("--marbles: off, back-up or separate") } else { Marbles::Off };
+    rayon::ThreadPoolBuilder::new().num_threads(threads).build_global().expect("one global thread pool");
+    let model = peer_scenes::model(scene, n, marbles);
+    let dt = peer_scenes::dt(n);
+    let sim_time = num("--sim-time", 0.0);
+    let total = if sim_time > 0.0 { (sim_time / dt as f64).round() as u64 - warmup } else { num("--substeps", 1000.0) as u64 };
+    let mut state = State::new(&model);
+    let mut solver = Solver::new(&model, SolverSettings::default());
+    for _ in 0..warmup {
+        solver.step(&model, &mut state, dt).expect("the benchmark is stable");
+    }
+    let t0 = Instant::now();
+    let mut max_overlaps = 0;
+    for _ in 0..total {
+        let r = solver.step(&model, &mut state, dt).expect("the benchmark is stable");
+        max_overlaps = max_overlaps.max(r.marbles.remaining_pairs);
+    }
+    let wall = t0.elapsed().as_secs_f64();
+    let p = &state.positions;
+    let h = 1.0 / (n - 1) as f32;
+    let (mut smax, mut ssum, mut smin, mut count) = (0.0f32, 0.0f64, f32::MAX, 0usize);
+    for (s, kind) in model.springs.kind.iter().enumerate() {
+        if *kind == drape::topology::SpringKind::Structural {
+            let l = (p[model.springs.a[s] as usize] - p[model.springs.b[s] as usize]).length() / h;
+            (smax, smin, ssum, count) = (smax.max(l), smin.min(l), ssum + l as f64, count + 1);
+        }
+    }
+    let mut json = format!(
+        "{{\"peer\": \"drape\", \"version\": \"{}\", \"solver\": \"mass-spring, fused symplectic Euler\", \"scene\": {scene}, \"n\": {n}, \"threads\": {threads}, \"dt\": {dt}, \"timed_substeps\": {total}, \"timed_wall_s\": {wall:.6}, \"substeps_per_s\": {:.3}, \"vertex_substeps_per_s\": {:.6e}, \"realtime_factor\": {:.5}, \"self_collision\": \"{marbles:?}\", \"finite\": {}, \"struct_stretch_max\": {smax:.6}, \"struct_stretch_mean\": {:.6}, \"struct_compress_min\": {smin:.6}",
+        env!("CARGO_PKG_VERSION"),
+        total as f64 / wall,
+        total as f64 * (n * n) as f64 / wall,
+        total as f64 * dt as f64 / wall,
+        p.iter().all(|x| x.is_finite()),
+        ssum / count as f64,
+    );
+    if scene == 1 {
+        let d: Vec<f32> = p.iter().map(|x| (*x - peer_scenes::SPHERE_CENTRE).length()).collect();
+        let min = d.iter().copied().fold(f32::MAX, f32::min);
+        let inside = d.iter().filter(|&&x| x < peer_scenes::SPHERE_RADIUS - 1e-6).count();
+        json += &format!(", \"min_dist_minus_radius\": {:.6e}, \"n_inside\": {inside}", min - peer_scenes::SPHERE_RADIUS);
+    } else {
+        let crossings = drape::intersect::count_self_intersections(p, &model.triangles);
+        json += &format!(", \"self_intersections\": {crossings}, \"overlapping_marble_pairs_max\": {max_overlaps}");
+    }
+    json += "}";
+    println!("{json}");
+    if let Some(path) = opt("--json") {
+        let mut f = std::fs::OpenOptions::new().create(true).append(true).open(&path).expect("--json: file can be opened");
+        writeln!(f, "{json}").expect("--json: file can be written");
+    }
+    if let Some(path) = opt("--obj") {
+        let mut s = String::new();
+        for x in p {
+            s += &format!("v {} {} {}\n", x.x, x.y, x.z);
+        }
+        for t in &model.triangles {
+            s += &format!("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
+        }
+        std::fs::write(&path, s).expect("--obj: file can be written");
+    }
+}
