@@ -63,8 +63,11 @@ impl ModelBuilder {
             colliders: self.colliders,
             self_collision: None,
         };
+        // The scene path of each pin group, for error messages.
+        let mut pin_fields = Vec::new();
         for (ci, spec) in self.cloths.iter().enumerate() {
             add_cloth(&mut m, spec, &format!("cloth[{ci}]"))?;
+            pin_fields.extend((0..spec.pins.len()).map(|pi| format!("cloth[{ci}].pin[{pi}]")));
         }
         let n = m.rest_positions.len();
         m.gather = SpringGather::build(n, &m.springs);
@@ -77,9 +80,10 @@ impl ModelBuilder {
         for (gi, g) in m.pins.iter().enumerate() {
             for &v in &g.vertices {
                 if owner[v as usize] != u32::MAX {
+                    let first = &pin_fields[owner[v as usize] as usize];
                     return Err(ModelError::pin(
-                        "pin",
-                        format!("vertex {v} is held by two pin groups ({} and {gi})", owner[v as usize]),
+                        pin_fields[gi].clone(),
+                        format!("vertex {v} is already held by {first}; a vertex can belong to one pin group only"),
                     ));
                 }
                 owner[v as usize] = gi as u32;
