@@ -15,17 +15,40 @@ pub fn two_sum(a: f64, b: f64) -> (f64, f64) {
     (x, (a - av) + (b - bv))
 }
 
-/// a · b = x + y exactly, with x = fl(a · b) (the fused multiply-add is exact).
+/// Splits a into hi + lo, each with at most 26 significant bits (Dekker).
+#[inline]
+fn split(a: f64) -> (f64, f64) {
+    let c = 134_217_729.0 * a; // 2^27 + 1
+    let hi = c - (c - a);
+    (hi, a - hi)
+}
+
+/// a · b = x + y exactly, with x = fl(a · b) (Dekker's product: no fused
+/// multiply-add needed, which without the CPU feature is a slow library call).
 #[inline]
 pub fn two_product(a: f64, b: f64) -> (f64, f64) {
     let x = a * b;
-    (x, a.mul_add(b, -x))
+    let ((ah, al), (bh, bl)) = (split(a), split(b));
+    let err = x - ah * bh - al * bh - ah * bl;
+    (x, al * bl - err)
 }
 
-/// An exact value as a growing expansion.
-#[derive(Debug, Clone, Default)]
+/// Most terms an [`Expansion`] holds. Growing by one double adds at most one
+/// term, and the exact orient3d adds 6 permutations × 8 term products × 8
+/// terms = 384 doubles, so 512 is never reached.
+const CAPACITY: usize = 512;
+
+/// An exact value as a growing expansion, on the stack (no allocation).
+#[derive(Debug, Clone)]
 pub struct Expansion {
-    terms: Vec<f64>,
+    terms: [f64; CAPACITY],
+    len: usize,
+}
+
+impl Default for Expansion {
+    fn default() -> Self {
+        Expansion { terms: [0.0; CAPACITY], len: 0 }
+    }
 }
 
 impl Expansion {
@@ -33,7 +56,7 @@ impl Expansion {
     pub fn add(&mut self, b: f64) {
         let mut q = b;
         let mut out = 0;
-        for k in 0..self.terms.len() {
+        for k in 0..self.len {
             let (sum, err) = two_sum(q, self.terms[k]);
             q = sum;
             if err != 0.0 {
@@ -41,40 +64,50 @@ impl Expansion {
                 out += 1;
             }
         }
-        self.terms.truncate(out);
+        self.len = out;
         if q != 0.0 {
-            self.terms.push(q);
+            // In bounds: see CAPACITY.
+            self.terms[self.len] = q;
+            self.len += 1;
         }
     }
 
-    /// Adds the exact product of the factors (each an exact sum of its terms).
+    /// Adds `sign` × the exact product of up to three factors, each an exact
+    /// sum of at most two terms.
     pub fn add_product(&mut self, factors: &[&[f64]], sign: f64) {
-        fn rec(acc: &mut Expansion, rest: &[&[f64]], prod: &[f64]) {
-            let Some((first, rest)) = rest.split_first() else {
-                for &p in prod {
-                    acc.add(p);
-                }
-                return;
-            };
-            for &f in first.iter() {
-                // Each partial product is kept exact as a short expansion.
-                let mut next = Expansion::default();
-                for &p in prod {
-                    let (x, y) = two_product(p, f);
-                    next.add(y);
-                    next.add(x);
-                }
-                rec(acc, rest, &next.terms);
+        debug_assert!(factors.len() <= 3 && factors.iter().all(|f| f.len() <= 2));
+        self.add_product_rec(factors, &[sign]);
+    }
+
+    fn add_product_rec(&mut self, rest: &[&[f64]], prod: &[f64]) {
+        let Some((first, rest)) = rest.split_first() else {
+            for &p in prod {
+                self.add(p);
             }
+            return;
+        };
+        for &f in first.iter() {
+            // prod · f exactly, as at most 2·|prod| ≤ 8 terms (depth ≤ 3).
+            let mut next = [0.0f64; 8];
+            let mut len = 0;
+            for &p in prod {
+                let (x, y) = two_product(p, f);
+                for t in [y, x] {
+                    if t != 0.0 {
+                        next[len] = t;
+                        len += 1;
+                    }
+                }
+            }
+            self.add_product_rec(rest, &next[..len]);
         }
-        rec(self, factors, &[sign]);
     }
 
     /// Sign of the exact value: −1, 0 or 1 (the largest term decides).
     pub fn sign(&self) -> i8 {
-        match self.terms.last() {
-            Some(&t) if t > 0.0 => 1,
-            Some(&t) if t < 0.0 => -1,
+        match self.len.checked_sub(1).map(|k| self.terms[k]) {
+            Some(t) if t > 0.0 => 1,
+            Some(t) if t < 0.0 => -1,
             _ => 0,
         }
     }

@@ -11,6 +11,11 @@ use glam::Vec3;
 const ERR_3D: f64 = 1e-14;
 const ERR_2D: f64 = 1e-14;
 
+/// The terms of a [`difference`].
+fn terms(x: &([f64; 2], usize)) -> &[f64] {
+    &x.0[..x.1]
+}
+
 /// Sign of det[a − d, b − d, c − d]: positive when d lies below the plane of
 /// a, b, c seen with a → b → c counter-clockwise (Shewchuk's convention),
 /// 0 when the four points are coplanar.
@@ -27,16 +32,20 @@ pub fn orient3d(a: Vec3, b: Vec3, c: Vec3, d: Vec3) -> i8 {
     if det.abs() > ERR_3D * perm {
         return if det > 0.0 { 1 } else { -1 };
     }
-    let diff = |p: f64, q: f64| difference(p, q);
-    let us = [diff(a.x, d.x), diff(a.y, d.y), diff(a.z, d.z)];
-    let vs = [diff(b.x, d.x), diff(b.y, d.y), diff(b.z, d.z)];
-    let ws = [diff(c.x, d.x), diff(c.y, d.y), diff(c.z, d.z)];
-    let t = |x: &([f64; 2], usize)| -> Vec<f64> { x.0[..x.1].to_vec() };
-    let (u, v, w) = (us.map(|x| t(&x)), vs.map(|x| t(&x)), ws.map(|x| t(&x)));
+    if perm == 0.0 {
+        // Every product has a factor that is exactly 0 (a difference of f32
+        // values is 0 only when they are equal, and products of them never
+        // underflow in f64): a flat cloth in a coordinate plane.
+        return 0;
+    }
+    let u = [difference(a.x, d.x), difference(a.y, d.y), difference(a.z, d.z)];
+    let v = [difference(b.x, d.x), difference(b.y, d.y), difference(b.z, d.z)];
+    let w = [difference(c.x, d.x), difference(c.y, d.y), difference(c.z, d.z)];
+    let t = terms;
     let mut e = Expansion::default();
     // det = Σ over the permutations (i, j, k) of sign · u_i · v_j · w_k.
     for (i, j, k, s) in [(0, 1, 2, 1.0), (1, 2, 0, 1.0), (2, 0, 1, 1.0), (0, 2, 1, -1.0), (1, 0, 2, -1.0), (2, 1, 0, -1.0)] {
-        e.add_product(&[&u[i], &v[j], &w[k]], s);
+        e.add_product(&[t(&u[i]), t(&v[j]), t(&w[k])], s);
     }
     e.sign()
 }
@@ -52,12 +61,15 @@ pub fn orient2d(a: [f32; 2], b: [f32; 2], c: [f32; 2]) -> i8 {
     if det.abs() > ERR_2D * (l.abs() + r.abs()) {
         return if det > 0.0 { 1 } else { -1 };
     }
-    let t = |x: ([f64; 2], usize)| -> Vec<f64> { x.0[..x.1].to_vec() };
-    let (ax, ay) = (t(difference(a[0], c[0])), t(difference(a[1], c[1])));
-    let (bx, by) = (t(difference(b[0], c[0])), t(difference(b[1], c[1])));
+    if l == 0.0 && r == 0.0 {
+        return 0; // both products have an exact zero factor (see orient3d)
+    }
+    let (ax, ay) = (difference(a[0], c[0]), difference(a[1], c[1]));
+    let (bx, by) = (difference(b[0], c[0]), difference(b[1], c[1]));
+    let t = terms;
     let mut e = Expansion::default();
-    e.add_product(&[&ax, &by], 1.0);
-    e.add_product(&[&ay, &bx], -1.0);
+    e.add_product(&[t(&ax), t(&by)], 1.0);
+    e.add_product(&[t(&ay), t(&bx)], -1.0);
     e.sign()
 }
 

@@ -18,9 +18,15 @@ use glam::Vec3;
 /// A triangle's three corners.
 pub type Triangle = [Vec3; 3];
 
-/// The coordinate plane (dropped axis) in which `t` has non-zero area, if any.
+/// The coordinate plane (dropped axis) in which `t` has non-zero area, if
+/// any; the axis of the largest normal component is tried first, where the
+/// exact test is decided by its fast filter.
 fn projection_axis(t: &Triangle) -> Option<usize> {
-    (0..3).rev().find(|&axis| orient2d(project(t[0], axis), project(t[1], axis), project(t[2], axis)) != 0)
+    let n = (t[1] - t[0]).cross(t[2] - t[0]).abs();
+    let first = if n.x >= n.y && n.x >= n.z { 0 } else if n.y >= n.z { 1 } else { 2 };
+    [first, (first + 1) % 3, (first + 2) % 3]
+        .into_iter()
+        .find(|&axis| orient2d(project(t[0], axis), project(t[1], axis), project(t[2], axis)) != 0)
 }
 
 #[inline]
@@ -76,18 +82,21 @@ pub fn segment_meets_triangle(p: Vec3, q: Vec3, t: &Triangle, axis: usize) -> bo
 
 /// True when the closed triangles `a` and `b` share at least one point.
 pub fn triangles_intersect(a: &Triangle, b: &Triangle) -> bool {
+    // Each triangle wholly on one side of the other's plane: apart. (A
+    // degenerate triangle gives only zeros, so this never misfires.)
+    let one_side = |s: [i8; 3]| s.iter().all(|&x| x > 0) || s.iter().all(|&x| x < 0);
+    let sb = b.map(|p| orient3d(a[0], a[1], a[2], p));
+    if one_side(sb) {
+        return false;
+    }
+    let sa = a.map(|p| orient3d(b[0], b[1], b[2], p));
+    if one_side(sa) {
+        return false;
+    }
     match (projection_axis(a), projection_axis(b)) {
         (Some(ax), Some(bx)) => {
-            let sb = b.map(|p| orient3d(a[0], a[1], a[2], p));
-            if sb.iter().all(|&s| s > 0) || sb.iter().all(|&s| s < 0) {
-                return false;
-            }
             if sb.iter().all(|&s| s == 0) {
                 return coplanar_intersect(a, b, ax);
-            }
-            let sa = a.map(|p| orient3d(b[0], b[1], b[2], p));
-            if sa.iter().all(|&s| s > 0) || sa.iter().all(|&s| s < 0) {
-                return false;
             }
             (0..3).any(|k| segment_meets_triangle(b[k], b[(k + 1) % 3], a, ax))
                 || (0..3).any(|k| segment_meets_triangle(a[k], a[(k + 1) % 3], b, bx))

@@ -77,6 +77,7 @@ pub(crate) fn resolve(exempt: &Exempt, inv_mass: &[f32], start: &[Vec3], positio
         if ws.pairs.is_empty() {
             break;
         }
+        ws.passes += 1;
         ws.active.clear();
         for k in 0..ws.pairs.len() {
             let (i, j) = (ws.pairs[k].0 as usize, ws.pairs[k].1 as usize);
@@ -112,6 +113,7 @@ pub(crate) fn resolve(exempt: &Exempt, inv_mass: &[f32], start: &[Vec3], positio
             for v in [i as usize, j as usize] {
                 if positions[v] != ws.base[v] {
                     positions[v] = ws.base[v];
+                    ws.reverted += 1;
                     ws.active.push(v as u32);
                     mark_moved(ws, v);
                 }

@@ -30,9 +30,10 @@
 //!   overlaps may remain after its sweeps.
 //!
 //! Then the moved vertices' velocities are zeroed or bounced
-//! ([`VelocityResponse`]). Everything is serial and in a fixed order (pairs
-//! sorted by vertex index), so the result does not depend on thread count;
-//! the [`Workspace`] buffers are reused, so steps do not allocate once their
+//! ([`VelocityResponse`]). The all-pairs search runs in parallel chunks whose
+//! pairs are then sorted; everything after it is serial, pairs in sorted
+//! order, so the result does not depend on the thread count. The
+//! [`Workspace`] buffers are reused, so steps do not allocate once their
 //! sizes have settled.
 
 mod backup;
@@ -66,6 +67,11 @@ pub struct MarbleStats {
     /// Overlapping pairs left after the response (0 for the back-up response
     /// when the step started without overlap).
     pub remaining_pairs: u32,
+    /// Refinement passes of the back-up, or sweeps of `separate`, used.
+    pub passes: u32,
+    /// Vertices the back-up sent all the way to their start because its
+    /// pass cap was reached.
+    pub reverted: u32,
 }
 
 impl MarbleStats {
@@ -73,6 +79,8 @@ impl MarbleStats {
         self.overlapping_pairs = self.overlapping_pairs.max(later.overlapping_pairs);
         self.moved = self.moved.max(later.moved);
         self.remaining_pairs = later.remaining_pairs;
+        self.passes = self.passes.max(later.passes);
+        self.reverted = self.reverted.max(later.reverted);
     }
 }
 
@@ -97,6 +105,9 @@ pub struct Workspace {
     pub(crate) flag: Vec<bool>,
     /// Vertices moved in the last pass or sweep.
     pub(crate) active: Vec<u32>,
+    /// Counters of this step, for [`MarbleStats`].
+    pub(crate) passes: u32,
+    pub(crate) reverted: u32,
 }
 
 impl Workspace {
@@ -107,6 +118,8 @@ impl Workspace {
         self.moved_list.clear();
         self.contacts.clear();
         self.stuck.clear();
+        self.passes = 0;
+        self.reverted = 0;
     }
 }
 
@@ -158,5 +171,5 @@ pub fn respond(model: &Model, settings: &MarbleSettings, start: &[Vec3], state: 
     for &v in &ws.moved_list {
         ws.moved[v as usize] = false;
     }
-    MarbleStats { overlapping_pairs: found, moved: ws.moved_list.len() as u32, remaining_pairs: remaining }
+    MarbleStats { overlapping_pairs: found, moved: ws.moved_list.len() as u32, remaining_pairs: remaining, passes: ws.passes, reverted: ws.reverted }
 }

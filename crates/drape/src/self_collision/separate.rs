@@ -52,6 +52,7 @@ pub(crate) fn resolve(exempt: &Exempt, inv_mass: &[f32], start: &[Vec3], positio
         if ws.pairs.iter().all(|&(i, j)| inv_mass[i as usize] + inv_mass[j as usize] == 0.0) {
             break;
         }
+        ws.passes += 1;
         sweep(inv_mass, start, positions, d, ws);
         ws.hash.build(positions, d);
         ws.hash.pairs_touching(positions, &ws.active, d, |a, b| exempt.collides(a, b), &mut ws.pairs);

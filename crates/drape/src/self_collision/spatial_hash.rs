@@ -60,13 +60,15 @@ pub struct SpatialHash {
     starts: Vec<u32>,
     /// Point indices, bucket by bucket, by cell key then index within a bucket.
     entries: Vec<u32>,
+    /// Position of each point in `entries`.
+    slot: Vec<u32>,
     /// 64 − log2(bucket count).
     shift: u32,
     /// Per work chunk of the all-pairs search: its pairs.
     chunk_pairs: Vec<Vec<(u32, u32)>>,
 }
 
-/// Entries per work chunk of the all-pairs search.
+/// Points per work chunk of the all-pairs search.
 const CHUNK: usize = 2048;
 
 /// The cell coordinates packed in 21 bits each. Cells a multiple of 2²¹
@@ -134,6 +136,11 @@ impl SpatialHash {
                 self.entries[lo..hi].sort_by_key(|&e| keys[e as usize]);
             }
         }
+        self.slot.clear();
+        self.slot.resize(n, 0);
+        for (k, &i) in self.entries.iter().enumerate() {
+            self.slot[i as usize] = k as u32;
+        }
     }
 
     /// The run of points in the cell with key `key` (possibly empty). Buckets
@@ -167,15 +174,12 @@ impl SpatialHash {
         }
     }
 
-    /// The pairs of the runs that start in entries `lo..hi`, unsorted, into `out`.
+    /// The pairs of the runs whose first (lowest) point is in `lo..hi`,
+    /// unsorted, into `out`. Runs are taken in point order, which on a cloth
+    /// is spatially coherent, so the neighbouring cells are mostly in cache.
     fn pairs_of_runs(&self, points: &[Vec3], lo: usize, hi: usize, d2: f32, keep: &impl Fn(u32, u32) -> bool, out: &mut Vec<(u32, u32)>) {
         let key_at = |k: usize| self.keys[self.entries[k] as usize];
         let n = self.entries.len();
-        let mut k = lo;
-        // A run that began in the previous chunk belongs to it.
-        while k > 0 && k < hi && key_at(k) == key_at(k - 1) {
-            k += 1;
-        }
         let mut push = |i: u32, j: u32| {
             if (points[j as usize] - points[i as usize]).length_squared() < d2 {
                 let pair = (i.min(j), i.max(j));
@@ -184,9 +188,11 @@ impl SpatialHash {
                 }
             }
         };
-        while k < hi {
-            let first = self.entries[k] as usize;
-            let key = self.keys[first];
+        for first in lo..hi {
+            let (k, key) = (self.slot[first] as usize, self.keys[first]);
+            if k > 0 && key_at(k - 1) == key {
+                continue; // not the first point of its run
+            }
             let mut e = k + 1;
             while e < n && key_at(e) == key {
                 e += 1;
@@ -205,7 +211,6 @@ impl SpatialHash {
                     }
                 }
             }
-            k = e;
         }
     }
 
