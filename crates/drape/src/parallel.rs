@@ -17,23 +17,8 @@ pub fn for_each_chunk<T: Send>(out: &mut [T], chunk: usize, f: impl Fn(usize, &m
     }
 }
 
-/// Like [`for_each_chunk`] over two equally long outputs cut at the same places.
-pub fn for_each_chunk2<A: Send, B: Send>(a: &mut [A], b: &mut [B], chunk: usize, f: impl Fn(usize, &mut [A], &mut [B]) + Sync + Send) {
-    debug_assert_eq!(a.len(), b.len());
-    #[cfg(feature = "parallel")]
-    {
-        use rayon::prelude::*;
-        if a.len() > chunk {
-            a.par_chunks_mut(chunk).zip(b.par_chunks_mut(chunk)).enumerate().for_each(|(c, (x, y))| f(c * chunk, x, y));
-            return;
-        }
-    }
-    for (c, (x, y)) in a.chunks_mut(chunk).zip(b.chunks_mut(chunk)).enumerate() {
-        f(c * chunk, x, y);
-    }
-}
-
-/// Like [`for_each_chunk2`], also handing chunk `k` the scratch item `scratch[k]`
+/// Like [`for_each_chunk`] over two equally long outputs cut at the same
+/// places, also handing chunk `k` the scratch item `scratch[k]`
 /// (which must have one item per chunk).
 pub fn for_each_chunk2_with<A: Send, B: Send, S: Send>(
     a: &mut [A],

@@ -79,13 +79,10 @@ impl Solver {
             return Err(StepError::InvalidTimeStep(dt));
         }
         let t0 = state.time;
-        integrate::advance(self.settings.integrator, model, state, dt, &mut self.integrator, &mut self.start);
-        let t1 = t0 + dt as f64;
         let passes = self.settings.collision_passes;
-        let mut report = StepReport {
-            contacts: collide::respond(model, &self.start, state, t0, t1, passes),
-            ..StepReport::default()
-        };
+        let contacts = integrate::advance(self.settings.integrator, model, state, dt, &mut self.integrator, &mut self.start, passes);
+        let t1 = t0 + dt as f64;
+        let mut report = StepReport { contacts, ..StepReport::default() };
         if let Some(settings) = &model.self_collision {
             report.marbles = self_collision::respond(model, settings, &self.start, state, dt, &mut self.marbles);
             if report.marbles.moved > 0 && !model.colliders.is_empty() {

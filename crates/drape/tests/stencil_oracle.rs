@@ -76,3 +76,36 @@ fn fused_symplectic_step_matches_the_reference_update() {
         assert_eq!(state.positions[i], xn, "vertex {i}");
     }
 }
+
+/// With a collider, the fused step (response applied per vertex as it is
+/// advanced) equals integrating everything, then running `collide::respond`.
+#[test]
+fn fused_step_with_collisions_matches_integrate_then_respond() {
+    use drape::collide::{Collider, Pose, Response, Shape};
+    let spec = ClothSpec::grid(GridSpec::new(1.0, 1.0, 30, 30)).with_pins(vec![PinSpec::fixed(PinSelector::Corners(vec![Corner::I0J0]))]);
+    for response in [Response::Slide, Response::Stick, Response::Friction(0.3)] {
+        let ball = Collider::fixed("ball", Shape::Sphere { radius: 0.3 }, Pose::at(Vec3::new(0.1, -0.28, 0.0)), response, "collider[0]").unwrap();
+        let ground = Collider::fixed("ground", Shape::Plane, Pose::at(Vec3::new(0.0, -0.05, 0.0)), response, "collider[1]").unwrap();
+        let model = ModelBuilder::new().cloth(spec.clone()).collider(ball).collider(ground).build().unwrap();
+        let mut state = State::new(&model);
+        state.velocities.iter_mut().for_each(|v| *v = Vec3::new(0.0, -2.0, 0.3));
+        state.velocities[0] = Vec3::ZERO;
+        let (x, v) = (state.positions.clone(), state.velocities.clone());
+        let dt = 1e-2;
+        let mut sol = Solver::new(&model, SolverSettings::default());
+        let report = sol.step(&model, &mut state, dt).unwrap();
+        assert!(report.contacts.contacts > 10, "{response:?}: the step should hit the ball and the ground");
+        let mut f = vec![Vec3::ZERO; model.vertex_count()];
+        compute_with(&model, &x, &v, &mut ForceScratch::default(), &mut f, SpringPath::GatherOnly);
+        let mut reference = State::new(&model);
+        for i in 0..model.vertex_count() {
+            let vn = v[i] + (f[i] * model.inv_mass[i]) * dt;
+            reference.velocities[i] = if model.is_pinned(i) { Vec3::ZERO } else { vn };
+            reference.positions[i] = if model.is_pinned(i) { x[i] } else { x[i] + vn * dt };
+        }
+        let stats = drape::collide::respond(&model, &x, &mut reference, 0.0, dt as f64, SolverSettings::default().collision_passes);
+        assert_eq!(stats, report.contacts, "{response:?}");
+        assert_eq!(reference.positions, state.positions, "{response:?}");
+        assert_eq!(reference.velocities, state.velocities, "{response:?}");
+    }
+}

@@ -26,6 +26,7 @@ mod sphere;
 pub use collider::Collider;
 pub use mesh::MeshShape;
 pub use pose::{ColliderMotion, Pose, PoseKeyframe};
+pub(crate) use respond::StepContacts;
 pub use response::Response;
 pub use shape::{Projection, Shape};
 
@@ -46,6 +47,14 @@ pub struct ContactStats {
 }
 
 impl ContactStats {
+    /// Combines the statistics of two disjoint sets of vertices of one step.
+    pub fn add(&mut self, other: &ContactStats) {
+        self.contacts += other.contacts;
+        self.max_penetration = self.max_penetration.max(other.max_penetration);
+        self.still_inside += other.still_inside;
+    }
+    /// Combines a step's statistics into a frame's: the later step's contact
+    /// count, the largest penetration and the most vertices left inside.
     pub fn merge(&mut self, later: &ContactStats) {
         self.contacts = later.contacts;
         self.max_penetration = self.max_penetration.max(later.max_penetration);

@@ -16,25 +16,80 @@ use glam::Vec3;
 /// small heap allocation per step.
 const STACK_FRAMES: usize = 16;
 
+/// The colliders of one step, posed at its two ends: what the response of
+/// any vertex needs. Built once per step, shared by all threads.
+pub(crate) struct StepContacts<'m> {
+    colliders: &'m [Collider],
+    stack: [Frame; STACK_FRAMES],
+    heap: Vec<Frame>,
+    /// World-space bounding ball (centre, (radius + thickness)²) of each
+    /// collider at t1; `None` for unbounded ones (planes). Only the first
+    /// STACK_FRAMES colliders are pre-tested; with more, every lane is a candidate.
+    bounds: [Option<(Vec3, f32)>; STACK_FRAMES],
+    passes: u32,
+}
+
+impl<'m> StepContacts<'m> {
+    /// `None` when the model has no colliders.
+    pub fn new(model: &'m Model, t0: f64, t1: f64, passes: u32) -> Option<StepContacts<'m>> {
+        let colliders = &model.colliders[..];
+        if colliders.is_empty() {
+            return None;
+        }
+        let mut sc = StepContacts { colliders, stack: [Frame::default(); STACK_FRAMES], heap: Vec::new(), bounds: [None; STACK_FRAMES], passes: passes.max(1) };
+        if colliders.len() <= STACK_FRAMES {
+            for (f, c) in sc.stack.iter_mut().zip(colliders) {
+                *f = Frame::new(c, t0, t1);
+            }
+        } else {
+            sc.heap = colliders.iter().map(|c| Frame::new(c, t0, t1)).collect();
+        }
+        for (k, (c, f)) in colliders.iter().zip(sc.stack).enumerate().take(STACK_FRAMES) {
+            sc.bounds[k] = c.shape().bounding_ball().map(|(centre, r)| (f.world(centre), (r + c.thickness()).powi(2)));
+        }
+        Some(sc)
+    }
+
+    fn frames(&self) -> &[Frame] {
+        if self.colliders.len() <= STACK_FRAMES { &self.stack[..self.colliders.len()] } else { &self.heap }
+    }
+
+    /// Bit l set when lane l of the block of end-of-step positions `x` may be
+    /// in contact with some collider (inside its bounding ball).
+    #[inline(always)]
+    pub fn candidates(&self, x: [&[f32; LANES]; 3]) -> u32 {
+        if self.colliders.len() > STACK_FRAMES {
+            return u32::MAX;
+        }
+        let mut mask = 0u32;
+        for b in &self.bounds[..self.colliders.len()] {
+            let Some((c, reach2)) = *b else { return u32::MAX };
+            let mut d2 = [0.0f32; LANES];
+            for l in 0..LANES {
+                let (dx, dy, dz) = (x[0][l] - c.x, x[1][l] - c.y, x[2][l] - c.z);
+                d2[l] = dx * dx + dy * dy + dz * dz;
+            }
+            for (l, d) in d2.iter().enumerate() {
+                mask |= ((*d <= reach2) as u32) << l;
+            }
+        }
+        mask
+    }
+
+    /// Resolves one free vertex: start-of-step position `s`, end-of-step `x`, `v`.
+    #[inline]
+    pub fn resolve(&self, s: Vec3, x: &mut Vec3, v: &mut Vec3, stats: &mut ContactStats) {
+        resolve_vertex(self.colliders, self.frames(), self.passes, s, x, v, stats);
+    }
+}
+
+/// Lanes of the blocks [`StepContacts::candidates`] tests.
+pub(crate) const LANES: usize = crate::forces::stencil::LANES;
+
 /// See [`super::respond`].
 pub fn respond(model: &Model, start: &[Vec3], state: &mut State, t0: f64, t1: f64, passes: u32) -> ContactStats {
-    let colliders = &model.colliders;
     let mut stats = ContactStats::default();
-    if colliders.is_empty() {
-        return stats;
-    }
-    let mut stack = [Frame::default(); STACK_FRAMES];
-    let heap: Vec<Frame>;
-    let frames: &[Frame] = if colliders.len() <= STACK_FRAMES {
-        for (f, c) in stack.iter_mut().zip(colliders) {
-            *f = Frame::new(c, t0, t1);
-        }
-        &stack[..colliders.len()]
-    } else {
-        heap = colliders.iter().map(|c| Frame::new(c, t0, t1)).collect();
-        &heap
-    };
-    let passes = passes.max(1);
+    let Some(contacts) = StepContacts::new(model, t0, t1, passes) else { return stats };
     // Vertices are independent: chunks in parallel, their statistics combined
     // in chunk order (sums and maxima, so the totals do not depend on threads).
     let n = state.positions.len();
@@ -46,14 +101,12 @@ pub fn respond(model: &Model, start: &[Vec3], state: &mut State, t0: f64, t1: f6
         let vertices = xs.iter_mut().zip(vs.iter_mut()).zip(&start[first..]).zip(&model.inv_mass[first..]);
         for (((x, v), &s), &w) in vertices {
             if w != 0.0 {
-                resolve_vertex(colliders, frames, passes, s, x, v, part);
+                contacts.resolve(s, x, v, part);
             }
         }
     });
     for p in &parts[..chunks] {
-        stats.contacts += p.contacts;
-        stats.max_penetration = stats.max_penetration.max(p.max_penetration);
-        stats.still_inside += p.still_inside;
+        stats.add(p);
     }
     stats
 }

@@ -74,6 +74,22 @@ impl Shape {
         if culled { None } else { Some(self.project_local(p)) }
     }
 
+    /// A ball (collider-frame centre, radius [m]) that contains the solid;
+    /// `None` for the unbounded plane.
+    pub fn bounding_ball(&self) -> Option<(Vec3, f32)> {
+        match self {
+            Shape::Sphere { radius } => Some((Vec3::ZERO, *radius)),
+            Shape::Plane => None,
+            Shape::Box { half_extents } => Some((Vec3::ZERO, half_extents.length())),
+            Shape::Cylinder { radius, half_height } => Some((Vec3::ZERO, (radius * radius + half_height * half_height).sqrt())),
+            Shape::Capsule { radius, half_height } => Some((Vec3::ZERO, radius + half_height)),
+            Shape::Mesh(m) => {
+                let (lo, hi) = m.bounds();
+                Some((0.5 * (lo + hi), 0.5 * (hi - lo).length()))
+            }
+        }
+    }
+
     /// The shape's name as scene files spell it.
     pub fn kind_name(&self) -> &'static str {
         match self {

@@ -12,6 +12,7 @@ pub mod springs;
 pub mod stencil;
 mod store;
 
+use crate::collide::{ContactStats, StepContacts};
 use crate::model::{GridStencil, Model};
 use crate::parallel;
 use glam::Vec3;
@@ -52,10 +53,21 @@ pub fn compute_with(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceSc
 }
 
 /// One fused symplectic Euler step: each vertex's new position and velocity
-/// [m, m/s] go to `x_out`, `v_out` as soon as its force is known.
-pub(crate) fn symplectic_step(model: &Model, x: &[Vec3], v: &[Vec3], dt: f32, scratch: &mut ForceScratch, x_out: &mut [Vec3], v_out: &mut [Vec3]) {
-    let store = SymplecticStore { dt, inv_mass: &model.inv_mass };
-    run(model, x, v, scratch, SpringPath::Auto, &store, x_out, v_out);
+/// [m, m/s] go to `x_out`, `v_out` as soon as its force is known, after the
+/// cloth–object response of `contacts` (the colliders posed for this step).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn symplectic_step(
+    model: &Model,
+    x: &[Vec3],
+    v: &[Vec3],
+    dt: f32,
+    contacts: Option<&StepContacts>,
+    scratch: &mut ForceScratch,
+    x_out: &mut [Vec3],
+    v_out: &mut [Vec3],
+) -> ContactStats {
+    let store = SymplecticStore { dt, inv_mass: &model.inv_mass, contacts };
+    run(model, x, v, scratch, SpringPath::Auto, &store, x_out, v_out)
 }
 
 /// What every work item reads.
@@ -119,7 +131,7 @@ fn band_rows(ny: usize) -> usize {
 }
 
 #[allow(clippy::too_many_arguments)]
-fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScratch, path: SpringPath, store: &S, a: &mut [S::A], b: &mut [S::B]) {
+fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScratch, path: SpringPath, store: &S, a: &mut [S::A], b: &mut [S::B]) -> ContactStats {
     let fp = &model.forces;
     let aero = fp.aero_coefficient > 0.0 && fp.air_density > 0.0;
     if aero {
@@ -132,11 +144,12 @@ fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScrat
     // Vertices in order: each grid cloth banded, everything between gathered.
     let (mut a, mut b) = (a, b);
     let mut next = 0usize;
+    let mut stats = ContactStats::default();
     for (st, bands) in stencils.iter().zip(scratch.bands.iter_mut()) {
         let (base, n, nx, ny) = (st.base as usize, (st.nx * st.ny) as usize, st.nx as usize, st.ny as usize);
         let (ga, ra) = std::mem::take(&mut a).split_at_mut(base - next);
         let (gb, rb) = std::mem::take(&mut b).split_at_mut(base - next);
-        gather_range(&ctx, store, ga, gb, next);
+        stats.add(&gather_range(&ctx, store, ga, gb, next));
         let (ca, ra) = ra.split_at_mut(n);
         let (cb, rb) = rb.split_at_mut(n);
         let rows = band_rows(ny);
@@ -145,18 +158,32 @@ fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScrat
             let band = k * rows..((k + 1) * rows).min(ny);
             stencil::band(&ctx, st, band, sc, store, (oa, ob, base + k * rows * nx));
         });
+        for band in bands.iter() {
+            stats.add(&band.contacts);
+        }
         (a, b, next) = (ra, rb, base + n);
     }
-    gather_range(&ctx, store, a, b, next);
+    stats.add(&gather_range(&ctx, store, a, b, next));
+    stats
 }
 
 /// The general gather for the vertices whose outputs are `a`, `b`, from global vertex `start`.
-fn gather_range<S: Store>(ctx: &Context, store: &S, a: &mut [S::A], b: &mut [S::B], start: usize) {
-    parallel::for_each_chunk2(a, b, CHUNK, |offset, ca, cb| {
-        let first = start + offset;
+fn gather_range<S: Store>(ctx: &Context, store: &S, a: &mut [S::A], b: &mut [S::B], start: usize) -> ContactStats {
+    // At most MAX_CHUNKS work items of at least CHUNK vertices, each with its statistics.
+    const MAX_CHUNKS: usize = 64;
+    let chunk = a.len().div_ceil(MAX_CHUNKS).max(CHUNK);
+    let mut parts = [ContactStats::default(); MAX_CHUNKS];
+    let chunks = a.len().div_ceil(chunk);
+    parallel::for_each_chunk2_with(a, b, chunk, &mut parts[..chunks], |k, ca, cb, acc| {
+        let first = start + k * chunk;
         for i in first..first + ca.len() {
             let f = ctx.total(i, springs::gather(&ctx.model.gather, ctx.x, ctx.v, i));
-            store.one(ca, cb, first, i, f, ctx.x[i], ctx.v[i]);
+            store.one(ca, cb, acc, first, i, f, ctx.x[i], ctx.v[i]);
         }
     });
+    let mut stats = ContactStats::default();
+    for p in &parts[..chunks] {
+        stats.add(p);
+    }
+    stats
 }

@@ -34,6 +34,8 @@ pub struct BandScratch {
     /// `force[o][c][k]`: component c of the force of the spring from buffer
     /// vertex k to k + forward[o].
     force: [[Vec<f32>; 3]; 6],
+    /// Contact statistics of the band's last evaluation.
+    pub(crate) contacts: crate::collide::ContactStats,
 }
 
 /// The rows a band computes, and the layout of its buffers.
@@ -95,6 +97,7 @@ fn band_body<S: Store>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: 
     let (x, v) = (ctx.x, ctx.v);
     let (oa, ob, start) = out;
     let lay = Layout::new(st, &band);
+    sc.contacts = Default::default();
     let len = lay.len();
     for a in sc.pos.iter_mut().chain(sc.vel.iter_mut()).chain(sc.force.iter_mut().flatten()) {
         if a.len() != len {
@@ -127,7 +130,7 @@ fn band_body<S: Store>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: 
         let vs = [lane(&sc.vel[0], a), lane(&sc.vel[1], a), lane(&sc.vel[2], a)];
         let (g0, l1) = (base + i, LANES.min(own.end - i));
         let f = ctx.total_lanes(g0, first_new..l1, &spring, vs);
-        store.lanes(oa, ob, start, g0, first_new..l1, &f, xs, vs);
+        store.lanes(oa, ob, &mut sc.contacts, start, g0, first_new..l1, &f, xs, vs);
     }
 }
 

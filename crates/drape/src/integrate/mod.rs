@@ -8,6 +8,7 @@ mod position_verlet;
 mod rk4;
 mod symplectic_euler;
 
+use crate::collide::{self, ContactStats, StepContacts};
 use crate::forces::{self, ForceScratch};
 use crate::model::Model;
 use crate::state::State;
@@ -89,30 +90,38 @@ impl IntegratorScratch {
 /// counter, which the solver owns). Pinned vertices end at their group's
 /// position at t + dt with the group's mean velocity over the step.
 ///
-/// `start` receives the start-of-step positions.
-pub fn advance(integrator: Integrator, model: &Model, state: &mut State, dt: f32, s: &mut IntegratorScratch, start: &mut Vec<Vec3>) {
+/// `start` receives the start-of-step positions. Then the cloth–object
+/// response (`passes` sweeps) moves free vertices out of colliders; the
+/// symplectic Euler step does that for each vertex as soon as it is advanced.
+pub fn advance(integrator: Integrator, model: &Model, state: &mut State, dt: f32, s: &mut IntegratorScratch, start: &mut Vec<Vec3>, passes: u32) -> ContactStats {
     let t0 = state.time;
     let t1 = t0 + dt as f64;
     // Pinned velocities over the step are known in advance; the dashpots of
     // springs touching pins see them at every stage.
     let mut targets = std::mem::take(&mut s.pins);
     pin_targets(model, t0, t1, &mut state.velocities, &mut targets);
-    if integrator == Integrator::SymplecticEuler {
-        symplectic_euler::step(model, state, dt, s, start);
-    } else {
-        start.copy_from_slice(&state.positions);
-    }
-    match integrator {
-        Integrator::ExplicitEuler => explicit_euler::step(model, state, dt, s),
-        Integrator::SymplecticEuler => {}
-        Integrator::PositionVerlet => position_verlet::step(model, state, dt, s),
-        Integrator::Rk4 => rk4::step(model, state, dt, s),
-    }
+    // The fused step returns its contact statistics; the others leave the response for later.
+    let fused = match integrator {
+        Integrator::SymplecticEuler => {
+            let contacts = StepContacts::new(model, t0, t1, passes);
+            Some(symplectic_euler::step(model, state, dt, s, start, contacts.as_ref()))
+        }
+        other => {
+            start.copy_from_slice(&state.positions);
+            match other {
+                Integrator::ExplicitEuler => explicit_euler::step(model, state, dt, s),
+                Integrator::PositionVerlet => position_verlet::step(model, state, dt, s),
+                _ => rk4::step(model, state, dt, s),
+            }
+            None
+        }
+    };
     // Written back after integrating, so every integrator leaves pins exactly on target.
     for &(v, p) in &targets {
         state.positions[v as usize] = p;
     }
     s.pins = targets;
+    fused.unwrap_or_else(|| collide::respond(model, start, state, t0, t1, passes))
 }
 
 /// Pinned vertices' positions at `t1`; sets their velocities to the group's mean over `[t0, t1]`.

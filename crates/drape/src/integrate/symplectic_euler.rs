@@ -1,4 +1,5 @@
 use super::IntegratorScratch;
+use crate::collide::{ContactStats, StepContacts};
 use crate::forces;
 use crate::model::Model;
 use crate::state::State;
@@ -7,12 +8,14 @@ use glam::Vec3;
 /// v' = v + a(x, v)·dt, x' = x + v'·dt, each vertex advanced as soon as its
 /// force is known. The new state is written into `start` and the scratch
 /// velocity buffer, then swapped in, so `start` ends up holding the
-/// start-of-step positions without a copy.
-pub fn step(model: &Model, state: &mut State, dt: f32, s: &mut IntegratorScratch, start: &mut Vec<Vec3>) {
+/// start-of-step positions without a copy. The cloth–object response of
+/// `contacts` is applied to each free vertex as it is advanced.
+pub fn step(model: &Model, state: &mut State, dt: f32, s: &mut IntegratorScratch, start: &mut Vec<Vec3>, contacts: Option<&StepContacts>) -> ContactStats {
     let n = state.positions.len();
     start.resize(n, Vec3::ZERO);
     s.v_next.resize(n, Vec3::ZERO);
-    forces::symplectic_step(model, &state.positions, &state.velocities, dt, &mut s.forces, start, &mut s.v_next);
+    let stats = forces::symplectic_step(model, &state.positions, &state.velocities, dt, contacts, &mut s.forces, start, &mut s.v_next);
     std::mem::swap(&mut state.positions, start);
     std::mem::swap(&mut state.velocities, &mut s.v_next);
+    stats
 }
