@@ -64,17 +64,32 @@ impl Store for SymplecticStore<'_> {
                 xn[c][l] = x[c][l] + vn[c][l] * dt;
             }
         }
-        let candidates = self.contacts.map_or(0, |c| c.candidates([&xn[0], &xn[1], &xn[2]]));
-        for l in lanes {
-            let k = g0 + l - start;
-            let (mut xl, mut vl) = (Vec3::new(xn[0][l], xn[1][l], xn[2][l]), Vec3::new(vn[0][l], vn[1][l], vn[2][l]));
-            if candidates >> l & 1 == 1 && w[l] != 0.0 {
-                if let Some(c) = self.contacts {
-                    c.resolve(Vec3::new(x[0][l], x[1][l], x[2][l]), &mut xl, &mut vl, acc);
-                }
+        let k0 = g0 as isize - start as isize;
+        if lanes == (0..LANES) {
+            // The usual case, a whole block: interleaved stores of 16 vertices.
+            let k0 = k0 as usize;
+            interleave(&xn, &mut xo[k0..k0 + LANES]);
+            interleave(&vn, &mut vo[k0..k0 + LANES]);
+        } else {
+            for l in lanes.clone() {
+                let k = (k0 + l as isize) as usize;
+                xo[k] = Vec3::new(xn[0][l], xn[1][l], xn[2][l]);
+                vo[k] = Vec3::new(vn[0][l], vn[1][l], vn[2][l]);
             }
-            xo[k] = xl;
-            vo[k] = vl;
+        }
+        let Some(contacts) = self.contacts else { return };
+        // Free vertices of the block that may touch a collider: resolved one by one.
+        let mut free = 0u32;
+        for (l, wl) in w.iter().enumerate() {
+            free |= ((*wl != 0.0) as u32) << l;
+        }
+        let in_range = ((1u32 << lanes.end) - 1) & !((1u32 << lanes.start) - 1);
+        let mut todo = contacts.candidates([&xn[0], &xn[1], &xn[2]]) & free & in_range;
+        while todo != 0 {
+            let l = todo.trailing_zeros() as usize;
+            todo &= todo - 1;
+            let k = (k0 + l as isize) as usize;
+            contacts.resolve(Vec3::new(x[0][l], x[1][l], x[2][l]), &mut xo[k], &mut vo[k], acc);
         }
     }
     #[inline(always)]
@@ -87,5 +102,17 @@ impl Store for SymplecticStore<'_> {
         }
         vo[i - start] = vn;
         xo[i - start] = xn;
+    }
+}
+
+/// Writes lanes of x, y, z components as 16 consecutive vectors.
+#[inline(always)]
+fn interleave(lanes: &[Lane; 3], out: &mut [Vec3]) {
+    let flat: &mut [f32] = bytemuck::cast_slice_mut(out);
+    let flat = flat.first_chunk_mut::<{ 3 * LANES }>().expect("16 vectors are 48 floats");
+    for l in 0..LANES {
+        flat[3 * l] = lanes[0][l];
+        flat[3 * l + 1] = lanes[1][l];
+        flat[3 * l + 2] = lanes[2][l];
     }
 }
