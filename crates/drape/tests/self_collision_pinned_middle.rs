@@ -36,7 +36,7 @@ fn marbles_keep_the_falling_cloth_from_passing_through_itself() {
     let settings = with.self_collision.clone().unwrap();
     let d = 2.0 * settings.radius_m();
     let (mut ws, mut pairs) = (sc::Workspace::default(), Vec::new());
-    let (mut step, mut contacts, mut moved) = (0u32, 0u64, 0u64);
+    let (mut step, mut contacts, mut moved, mut passes, mut reverted) = (0u32, 0u64, 0u64, 0u32, 0u64);
     let end = run(&with, |state, report| {
         sc::overlapping_pairs(&with, &settings, &state.positions, &mut ws, &mut pairs);
         assert!(pairs.is_empty(), "step {step}: {} overlapping marble pairs, first {:?}", pairs.len(), pairs[0]);
@@ -49,6 +49,8 @@ fn marbles_keep_the_falling_cloth_from_passing_through_itself() {
         }
         contacts += report.marbles.overlapping_pairs as u64;
         moved += report.marbles.moved as u64;
+        passes = passes.max(report.marbles.passes);
+        reverted += report.marbles.reverted as u64;
         step += 1;
     });
     let crossings_with = count_self_intersections(&end.positions, &with.triangles);
@@ -56,7 +58,7 @@ fn marbles_keep_the_falling_cloth_from_passing_through_itself() {
     let without = pinned_middle(None);
     let free = run(&without, |_, _| {});
     let crossings_without = count_self_intersections(&free.positions, &without.triangles);
-    println!("pinned-middle {N}x{N}, {SECONDS} s: intersecting triangle pairs with marbles {crossings_with}, without {crossings_without}; contacts {contacts}, vertex moves {moved}");
+    println!("pinned-middle {N}x{N}, {SECONDS} s: intersecting triangle pairs with marbles {crossings_with}, without {crossings_without}; contacts {contacts}, vertex moves {moved}, most passes in a step {passes}, vertices fully reverted {reverted}");
     // The marbles must actually have worked: the cloth touched itself.
     assert!(contacts > 0 && moved > 0, "no marble contact at all: the test would prove nothing");
     assert_eq!(crossings_with, 0);
@@ -124,4 +126,24 @@ fn marbles_give_identical_bits_with_one_and_two_threads() {
         assert_eq!(ca, cb);
         assert_eq!(bits(&a), bits(&b), "{response:?}");
     }
+}
+
+/// With a pass cap of 1 the back-up often ends by sending vertices all the
+/// way back; it must still leave no overlap after any step.
+#[test]
+fn the_full_revert_after_the_pass_cap_leaves_no_overlap_in_a_folding_cloth() {
+    use drape::self_collision::MarbleResponse;
+    let model = pinned_middle(Some(MarbleSettings::default().with_response(MarbleResponse::BackUp { max_iterations: 1 })));
+    let settings = model.self_collision.clone().unwrap();
+    let (mut ws, mut pairs) = (sc::Workspace::default(), Vec::new());
+    let mut state = State::new(&model);
+    let mut solver = Solver::new(&model, SolverSettings::default());
+    let mut reverted = 0u64;
+    for step in 0..(1.5 / DT) as u32 {
+        let report = solver.step(&model, &mut state, DT).unwrap();
+        reverted += report.marbles.reverted as u64;
+        sc::overlapping_pairs(&model, &settings, &state.positions, &mut ws, &mut pairs);
+        assert!(pairs.is_empty(), "step {step}: {} overlapping pairs", pairs.len());
+    }
+    assert!(reverted > 0, "the cap was never reached: the fallback went untested");
 }

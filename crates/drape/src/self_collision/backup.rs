@@ -44,31 +44,16 @@ pub(crate) fn first_contact(d0: Vec3, d1: Vec3, target: f32) -> f32 {
     if beta.is_finite() { beta.clamp(0.0, 1.0) as f32 } else { 0.0 }
 }
 
-/// Sets each vertex's back-up target (its start, or its end if pinned) and
-/// returns the reach a hash of the end positions needs so that it serves
-/// every pass without a rebuild: backed-up vertices stay on their paths, at
-/// most the longest path away from where they were hashed. When a path is
-/// longer than d/4 that would make the cells too coarse: then the reach is d
-/// and every pass rebuilds the hash.
-pub(crate) fn prepare(inv_mass: &[f32], start: &[Vec3], positions: &[Vec3], d: f32, ws: &mut Workspace) -> f32 {
+/// Sets each vertex's back-up target: its start, or its end if pinned.
+pub(crate) fn set_targets(inv_mass: &[f32], start: &[Vec3], positions: &[Vec3], ws: &mut Workspace) {
     ws.base.clear();
     ws.base.extend(start.iter().zip(positions).zip(inv_mass).map(|((&s, &p), &w)| if w == 0.0 { p } else { s }));
-    let longest = ws.base.iter().zip(positions).map(|(b, p)| (*p - *b).length_squared()).fold(0.0f32, f32::max).sqrt();
-    if longest <= 0.25 * d { d + 2.0 * longest * (1.0 + 1e-3) } else { d }
-}
-
-/// Makes the hash usable for positions along the paths.
-fn refresh(ws: &mut Workspace, positions: &[Vec3], d: f32, reach: f32) {
-    if reach == d {
-        ws.hash.build(positions, d);
-    }
 }
 
 /// Resolves `ws.pairs` (the overlapping pairs at `positions`) by backing up;
-/// [`prepare`] has set the targets and `ws.hash` holds the end positions with
-/// the reach it returned. Returns the number of overlapping pairs left (0
-/// unless pairs were stuck).
-pub(crate) fn resolve(exempt: &Exempt, inv_mass: &[f32], start: &[Vec3], positions: &mut [Vec3], max_iterations: u32, d: f32, reach: f32, ws: &mut Workspace) -> u32 {
+/// [`set_targets`] has set the targets. Returns the number of overlapping
+/// pairs left (0 unless pairs were stuck).
+pub(crate) fn resolve(exempt: &Exempt, inv_mass: &[f32], start: &[Vec3], positions: &mut [Vec3], max_iterations: u32, d: f32, ws: &mut Workspace) -> u32 {
     let d2 = d * d;
     let target = d * (1.0 + MARGIN);
     let keep = |a: u32, b: u32| exempt.collides(a, b);
@@ -98,8 +83,7 @@ pub(crate) fn resolve(exempt: &Exempt, inv_mass: &[f32], start: &[Vec3], positio
             ws.scale[v] = 1.0;
             mark_moved(ws, v);
         }
-        refresh(ws, positions, d, reach);
-        ws.hash.pairs_touching(positions, &ws.active, d, keep, &mut ws.pairs);
+        ws.find_touching(positions, d, exempt);
     }
     // Cap reached (or 0 passes asked): send still-involved vertices home.
     loop {
@@ -120,8 +104,7 @@ pub(crate) fn resolve(exempt: &Exempt, inv_mass: &[f32], start: &[Vec3], positio
             }
         }
         ws.contacts.extend_from_slice(&ws.pairs);
-        refresh(ws, positions, d, reach);
-        ws.hash.pairs_touching(positions, &ws.active, d, keep, &mut ws.pairs);
+        ws.find_touching(positions, d, exempt);
     }
     if ws.stuck.is_empty() {
         return 0;

@@ -8,7 +8,11 @@
 //! length, so the marbles cover the whole surface (see [`MarbleRadius`]).
 //!
 //! After the integrator and the cloth–object response, [`respond`] finds the
-//! overlapping pairs with a spatial hash ([`spatial_hash`]) and resolves them:
+//! overlapping pairs and resolves them. The pairs come from a list of
+//! candidates (the non-exempt pairs within 1.5·2r, found by the spatial hash
+//! of [`spatial_hash`]) that is kept while no vertex has moved more than r/2
+//! from where the list was made, and rebuilt otherwise; either way they are
+//! exactly the pairs a brute-force search finds.
 //!
 //! * [`MarbleResponse::BackUp`] (default) backs the vertices up along their
 //!   straight start → end paths; the time stays at the end of the step.
@@ -37,6 +41,7 @@
 //! sizes have settled.
 
 mod backup;
+mod candidates;
 mod exemption;
 mod separate;
 mod settings;
@@ -47,6 +52,7 @@ pub use settings::{Exemption, MarbleRadius, MarbleResponse, MarbleSettings, Velo
 
 use crate::model::Model;
 use crate::state::State;
+use candidates::Candidates;
 use exemption::Exempt;
 use glam::Vec3;
 use spatial_hash::SpatialHash;
@@ -84,10 +90,23 @@ impl MarbleStats {
     }
 }
 
-/// Scratch buffers of the marble response, reused from step to step.
+/// How the pairs around moved vertices are found during a response.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub(crate) enum Finder {
+    /// Filter the candidate list (every position involved is covered by it).
+    #[default]
+    List,
+    /// Rebuild the hash over the current positions for every search.
+    Hash,
+}
+
+/// Scratch buffers of the marble response, reused from step to step, and the
+/// candidate list it keeps across steps.
 #[derive(Debug, Clone, Default)]
 pub struct Workspace {
     pub(crate) hash: SpatialHash,
+    pub(crate) list: Candidates,
+    pub(crate) finder: Finder,
     /// Overlapping pairs being resolved.
     pub(crate) pairs: Vec<(u32, u32)>,
     /// Every pair that collided in this step (for the bounce response).
@@ -121,6 +140,22 @@ impl Workspace {
         self.passes = 0;
         self.reverted = 0;
     }
+
+    /// The overlapping pairs with an end in `self.active`, at `positions`,
+    /// into `self.pairs`: from the candidate list while it covers the moved
+    /// vertices, else (from then on in this step) from a rebuilt hash.
+    pub(crate) fn find_touching(&mut self, positions: &[Vec3], d: f32, exempt: &Exempt) {
+        if self.finder == Finder::List && !self.list.covers_vertices(positions, &self.active) {
+            self.finder = Finder::Hash;
+        }
+        match self.finder {
+            Finder::List => self.list.touching(positions, &self.active, &mut self.flag, &mut self.pairs),
+            Finder::Hash => {
+                self.hash.build(positions, d);
+                self.hash.pairs_touching(positions, &self.active, d, |a, b| exempt.collides(a, b), &mut self.pairs);
+            }
+        }
+    }
 }
 
 /// True when vertices `a` and `b` never collide under `settings` (validated
@@ -151,20 +186,31 @@ pub fn respond(model: &Model, settings: &MarbleSettings, start: &[Vec3], state: 
     }
     ws.prepare(model.vertex_count());
     let inv_mass = &model.inv_mass;
-    let reach = match settings.response {
-        MarbleResponse::BackUp { .. } => backup::prepare(inv_mass, start, &state.positions, d, ws),
-        MarbleResponse::Separate { .. } => d,
-    };
+    let backing_up = matches!(settings.response, MarbleResponse::BackUp { .. });
+    if backing_up {
+        backup::set_targets(inv_mass, start, &state.positions, ws);
+    }
     let exempt = Exempt::new(model, settings);
-    ws.hash.build(&state.positions, reach);
-    ws.hash.pairs(&state.positions, d, |a, b| exempt.collides(a, b), &mut ws.pairs);
+    let keep = |a: u32, b: u32| exempt.collides(a, b);
+    // The list must cover the end positions and, for the back-up, the
+    // targets: the backed-up positions lie between the two.
+    let covered = |ws: &Workspace| !backing_up || ws.list.covers(&ws.base, d);
+    if !(ws.list.covers(&state.positions, d) && covered(ws)) {
+        ws.list.rebuild(&mut ws.hash, &state.positions, d, keep);
+    }
+    ws.finder = if covered(ws) { Finder::List } else { Finder::Hash };
+    match ws.finder {
+        Finder::List => ws.list.overlapping(&state.positions, &mut ws.pairs),
+        // The hash was just rebuilt over these positions, with a longer reach.
+        Finder::Hash => ws.hash.pairs(&state.positions, d, keep, &mut ws.pairs),
+    }
     let found = ws.pairs.len() as u32;
     if found == 0 {
         return MarbleStats::default();
     }
     let positions = &mut state.positions;
     let remaining = match settings.response {
-        MarbleResponse::BackUp { max_iterations } => backup::resolve(&exempt, inv_mass, start, positions, max_iterations, d, reach, ws),
+        MarbleResponse::BackUp { max_iterations } => backup::resolve(&exempt, inv_mass, start, positions, max_iterations, d, ws),
         MarbleResponse::Separate { iterations } => separate::resolve(&exempt, inv_mass, start, positions, iterations, d, ws),
     };
     velocity::apply(settings.velocity, &model.inv_mass, &state.positions, &mut state.velocities, ws);

@@ -54,8 +54,7 @@ pub(crate) fn resolve(exempt: &Exempt, inv_mass: &[f32], start: &[Vec3], positio
         }
         ws.passes += 1;
         sweep(inv_mass, start, positions, d, ws);
-        ws.hash.build(positions, d);
-        ws.hash.pairs_touching(positions, &ws.active, d, |a, b| exempt.collides(a, b), &mut ws.pairs);
+        ws.find_touching(positions, d, exempt);
     }
     let movable = ws.pairs.iter().filter(|&&(i, j)| inv_mass[i as usize] + inv_mass[j as usize] > 0.0).count() as u32;
     movable + fixed
