@@ -63,7 +63,8 @@ fn points_on_cell_boundaries_and_exactly_the_distance_apart() {
             assert!(brute_force_pairs(&points, d, |_, _| true).is_empty());
         }
         assert_same(&points, d, "lattice");
-        for p in points[..lattice].to_vec() {
+        for k in 0..lattice {
+            let p = points[k];
             points.push(Vec3::new(f32::from_bits(p.x.to_bits() + 1), p.y, p.z));
             let cell = d * (1.0 + 1.0 / 1024.0);
             points.push(p / d * cell);
@@ -88,11 +89,11 @@ fn integer_lattice_has_pairs_exactly_at_the_boundary_of_the_search() {
 fn clusters_duplicates_and_the_filter() {
     let mut rng = Rng(99);
     let mut points: Vec<Vec3> = (0..400).map(|_| rng.point(0.0, 0.05)).collect();
-    points.extend_from_slice(&points[..50].to_vec()); // exact duplicates
+    points.extend_from_within(..50); // exact duplicates
     points.push(Vec3::NAN); // never a pair
     let d = 0.01;
     assert_same(&points, d, "clusters");
-    let keep = |a: u32, b: u32| (a + b) % 3 != 0;
+    let keep = |a: u32, b: u32| !(a + b).is_multiple_of(3);
     assert_eq!(hashed_pairs(&points, d, keep), brute_force_pairs(&points, d, keep));
 }
 

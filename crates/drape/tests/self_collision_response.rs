@@ -55,7 +55,7 @@ fn back_up_with_zero_velocity_stops_the_sheets_at_two_radii() {
     assert_eq!(report.marbles.moved, 18);
     assert_eq!(report.marbles.remaining_pairs, 0);
     for (k, g) in gaps(&after).into_iter().enumerate() {
-        assert!(g >= 2.0 * R && g < 2.0 * R * 1.001, "pair {k}: gap {g}");
+        assert!((2.0 * R..2.0 * R * 1.001).contains(&g), "pair {k}: gap {g}");
     }
     // Backed up along the path: between the start of the step and where it would have gone.
     for v in 0..18 {

@@ -95,7 +95,7 @@ mod tests {
             (seed >> 40) as f32 / (1u64 << 24) as f32 - 0.5
         };
         let start: Vec<Vec3> = (0..2000).map(|_| Vec3::new(rnd(), rnd(), rnd())).collect();
-        let (d, keep) = (0.06f32, |a: u32, b: u32| (a ^ b) % 5 != 0);
+        let (d, keep) = (0.06f32, |a: u32, b: u32| !(a ^ b).is_multiple_of(5));
         let mut list = Candidates::default();
         list.rebuild(&mut SpatialHash::default(), &start, d, keep);
         let mut out = Vec::new();

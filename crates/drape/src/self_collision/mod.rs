@@ -169,7 +169,7 @@ pub fn is_exempt(model: &Model, settings: &MarbleSettings, a: u32, b: u32) -> bo
 pub fn overlapping_pairs(model: &Model, settings: &MarbleSettings, positions: &[Vec3], ws: &mut Workspace, out: &mut Vec<(u32, u32)>) {
     let d = 2.0 * settings.radius_m();
     out.clear();
-    if !(d > 0.0) {
+    if d.is_nan() || d <= 0.0 {
         return;
     }
     let exempt = Exempt::new(model, settings);
@@ -181,7 +181,7 @@ pub fn overlapping_pairs(model: &Model, settings: &MarbleSettings, positions: &[
 /// the positions at the start of the step. `dt` [s] is the step length.
 pub fn respond(model: &Model, settings: &MarbleSettings, start: &[Vec3], state: &mut State, _dt: f32, ws: &mut Workspace) -> MarbleStats {
     let d = 2.0 * settings.radius_m();
-    if !(d > 0.0) {
+    if d.is_nan() || d <= 0.0 {
         return MarbleStats::default(); // not validated: nothing to do
     }
     ws.prepare(model.vertex_count());

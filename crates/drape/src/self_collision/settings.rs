@@ -244,10 +244,10 @@ impl MarbleSettings {
         if !(r.is_finite() && r > 0.0) {
             return Err(ModelError::param("self_collision.radius", "a radius that resolves to a positive number of metres", r));
         }
-        if let VelocityResponse::Bounce { restitution } = self.velocity {
-            if !(restitution.is_finite() && (0.0..=1.0).contains(&restitution)) {
-                return Err(ModelError::param("self_collision.restitution", "a coefficient in [0, 1]", restitution));
-            }
+        if let VelocityResponse::Bounce { restitution } = self.velocity
+            && !(restitution.is_finite() && (0.0..=1.0).contains(&restitution))
+        {
+            return Err(ModelError::param("self_collision.restitution", "a coefficient in [0, 1]", restitution));
         }
         let (field, n, low) = match self.response {
             MarbleResponse::BackUp { max_iterations } => ("self_collision.max_iterations", max_iterations, 0),
