@@ -128,10 +128,11 @@ fn run(a: Args) -> Result<(), RenderError> {
             let model = drape_render::demo::drape_on_sphere(64);
             let pos = drape_render::demo::draped_positions(&model);
             let frames = a.frames.unwrap_or(20).max(1);
-            for msaa in [4, 1] {
+            for (msaa, shadows) in [(4, true), (4, false), (1, true), (1, false)] {
                 let mut r = Renderer::new_offscreen(w, h, msaa)?;
                 let cam = still_scene(&model, &pos, w as f32 / h as f32);
-                let scene = SceneView::of_model(&model, &pos, 0.0, cam);
+                let mut scene = SceneView::of_model(&model, &pos, 0.0, cam);
+                scene.options.shadows = shadows;
                 for _ in 0..2 {
                     r.render(&scene)?;
                 }
@@ -140,7 +141,7 @@ fn run(a: Args) -> Result<(), RenderError> {
                     r.render(&scene)?;
                 }
                 let ms = t.elapsed().as_secs_f64() * 1000.0 / frames as f64;
-                println!("{w}x{h} msaa {msaa}: {ms:.1} ms per frame (render + read back, {} triangles, {frames} frames) on {}", model.triangles.len(), r.adapter_name());
+                println!("{w}x{h} msaa {msaa} shadows {shadows}: {ms:.1} ms per frame (render + read back, {} triangles, {frames} frames) on {}", model.triangles.len(), r.adapter_name());
             }
             Ok(())
         }
