@@ -107,6 +107,7 @@ async fn pick_adapter(instance: &wgpu::Instance, surface: Option<&wgpu::Surface<
             Err(e) => errors.push(e.to_string()),
         }
     }
+    errors.dedup();
     let found = instance.enumerate_adapters(wgpu::Backends::all()).await;
     let names: Vec<String> = found.iter().map(|a| a.get_info().name).collect();
     let detail = if names.is_empty() {
