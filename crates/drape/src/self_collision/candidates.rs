@@ -9,6 +9,11 @@
 //! within 1.5·d of another in a flat region, the nearest being a knight's move
 //! 2.24·h = 1.9·d apart at the default radius), and the hash is rebuilt only
 //! when some vertex has moved s/2 = d/4, every few tens of steps.
+//!
+//! Only relative motion matters: the displacements are measured against
+//! their mean (the drift, computed from the end-of-step positions), so a
+//! cloth falling as a whole keeps its list: if every displacement is within
+//! s/2 of the same drift, two vertices have come at most s closer.
 
 use super::spatial_hash::SpatialHash;
 use glam::Vec3;
@@ -24,6 +29,8 @@ pub(crate) struct Candidates {
     pairs: Vec<(u32, u32)>,
     /// The d the list was built for [m] (0: never built).
     d: f32,
+    /// The common displacement the deviations of this step are taken from [m].
+    drift: Vec3,
 }
 
 impl Candidates {
@@ -34,17 +41,33 @@ impl Candidates {
         0.5 * SKIN * self.d * (1.0 - 1e-3)
     }
 
-    /// True when the list was built for `d` over `n` vertices and every point
-    /// of `points` is within the limit of its reference position.
-    pub fn covers(&self, points: &[Vec3], d: f32) -> bool {
-        let limit2 = self.limit() * self.limit();
-        self.d == d && self.reference.len() == points.len() && points.iter().zip(&self.reference).all(|(p, r)| (*p - *r).length_squared() <= limit2)
+    /// Takes the drift of this step from `points` (the end positions): the
+    /// mean displacement from the reference, summed in f64 in vertex order.
+    pub fn set_drift(&mut self, points: &[Vec3]) {
+        self.drift = Vec3::ZERO;
+        if self.reference.len() == points.len() && !points.is_empty() {
+            let sum = points.iter().zip(&self.reference).fold(glam::DVec3::ZERO, |acc, (p, r)| acc + (*p - *r).as_dvec3());
+            let mean = (sum / points.len() as f64).as_vec3();
+            if mean.is_finite() {
+                self.drift = mean;
+            }
+        }
     }
 
-    /// True when the listed vertices are all within the limit.
+    /// True when the list was built for `d` over as many vertices and every
+    /// point of `points` is within the limit of its reference position moved
+    /// by the drift.
+    pub fn covers(&self, points: &[Vec3], d: f32) -> bool {
+        let limit2 = self.limit() * self.limit();
+        self.d == d
+            && self.reference.len() == points.len()
+            && points.iter().zip(&self.reference).all(|(p, r)| (*p - *r - self.drift).length_squared() <= limit2)
+    }
+
+    /// True when the listed vertices are all within the limit (same drift).
     pub fn covers_vertices(&self, points: &[Vec3], vertices: &[u32]) -> bool {
         let limit2 = self.limit() * self.limit();
-        vertices.iter().all(|&v| (points[v as usize] - self.reference[v as usize]).length_squared() <= limit2)
+        vertices.iter().all(|&v| (points[v as usize] - self.reference[v as usize] - self.drift).length_squared() <= limit2)
     }
 
     /// Finds the candidates anew around `points`.
@@ -55,6 +78,7 @@ impl Candidates {
         self.reference.clear();
         self.reference.extend_from_slice(points);
         self.d = d;
+        self.drift = Vec3::ZERO;
     }
 
     /// The listed pairs closer than d at `points`, sorted, into `out`.
@@ -111,6 +135,13 @@ mod tests {
             assert_eq!(out, brute_force_pairs(&moved, d, |a, b| keep(a, b) && (a % 3 == 0 || b % 3 == 0)));
             assert!(mark.iter().all(|m| !m));
         }
+        // A common translation far beyond the limit keeps the list valid.
+        let shifted: Vec<Vec3> = start.iter().map(|p| *p + Vec3::new(3.0, -2.0, 0.5) * d).collect();
+        list.set_drift(&shifted);
+        assert!(list.covers(&shifted, d));
+        list.overlapping(&shifted, &mut out);
+        assert_eq!(out, brute_force_pairs(&shifted, d, keep));
+        list.set_drift(&start);
         let mut far = start.clone();
         far[7].x += list.limit() * 1.01;
         assert!(!list.covers(&far, d) && !list.covers_vertices(&far, &[7]) && list.covers_vertices(&far, &[8]));

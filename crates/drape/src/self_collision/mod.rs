@@ -195,6 +195,7 @@ pub fn respond(model: &Model, settings: &MarbleSettings, start: &[Vec3], state: 
     // The list must cover the end positions and, for the back-up, the
     // targets: the backed-up positions lie between the two.
     let covered = |ws: &Workspace| !backing_up || ws.list.covers(&ws.base, d);
+    ws.list.set_drift(&state.positions);
     if !(ws.list.covers(&state.positions, d) && covered(ws)) {
         ws.list.rebuild(&mut ws.hash, &state.positions, d, keep);
     }
