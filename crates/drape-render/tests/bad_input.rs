@@ -45,6 +45,7 @@ fn scene<'a>(positions: &'a [Vec3], triangles: &'a [[u32; 3]]) -> SceneView<'a> 
 }
 
 #[test]
+#[allow(clippy::single_range_in_vec_init)]
 fn inconsistent_scenes_are_explained() {
     let p = [Vec3::ZERO, Vec3::X, Vec3::Y];
     let e = scene(&p, &[[0, 1, 3]]).validate().unwrap_err();

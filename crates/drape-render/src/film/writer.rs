@@ -122,10 +122,10 @@ impl FilmWriter {
 /// Renders a recorded run into `path`, framed on all its frames. `progress`
 /// is called with (frames done, frames in all).
 pub fn write_film(path: &Path, model: &Model, frames: &[Frame], settings: &FilmSettings, progress: &mut dyn FnMut(usize, usize)) -> Result<PathBuf, RenderError> {
-    if let (OutputKind::Png, Some(k)) = (OutputKind::from_path(path)?, settings.frame) {
-        if k >= frames.len() {
-            return Err(RenderError::FrameIndex { index: k, frames: frames.len() });
-        }
+    if let (OutputKind::Png, Some(k)) = (OutputKind::from_path(path)?, settings.frame)
+        && k >= frames.len()
+    {
+        return Err(RenderError::FrameIndex { index: k, frames: frames.len() });
     }
     let mut w = FilmWriter::create(path, settings, Some(run_bounds(model, frames)))?;
     for (i, f) in frames.iter().enumerate() {

@@ -259,11 +259,10 @@ impl ApplicationHandler for App {
                     o.zoom(steps);
                 }
             }
-            WindowEvent::KeyboardInput { event, .. } if !consumed && event.state == ElementState::Pressed => {
-                if self.mouse.drag == Drag::None || !matches!(self.mouse.drag, Drag::Pull { .. }) {
-                    let key = event.logical_key.clone();
-                    self.key(event_loop, &key);
-                }
+            // Keys wait while a vertex is held, so a reset cannot pull the cloth out of the hand.
+            WindowEvent::KeyboardInput { event, .. } if !consumed && event.state == ElementState::Pressed && !matches!(self.mouse.drag, Drag::Pull { .. }) => {
+                let key = event.logical_key.clone();
+                self.key(event_loop, &key);
             }
             _ => {}
         }

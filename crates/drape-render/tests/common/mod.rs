@@ -6,7 +6,8 @@ use drape_render::gpu::srgb_to_linear;
 use drape_render::{RenderError, Renderer, Srgb};
 use image::{Rgba, RgbaImage};
 
-pub use drape_render::demo::{SPHERE_RADIUS, draped_positions};
+#[allow(unused_imports)]
+pub use drape_render::demo::draped_positions;
 
 /// The drape-on-sphere setup: a 1.6 m cloth of 40×40 vertices over a ball and a ground.
 pub fn drape_on_sphere_model() -> Model {
