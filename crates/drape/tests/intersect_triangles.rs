@@ -2,7 +2,7 @@
 //! against an all-pairs count.
 
 use drape::Vec3;
-use drape::intersect::{count_self_intersections, self_intersecting_pairs, skipped_triangles, triangles_intersect};
+use drape::intersect::{count_self_intersections, segment_intersects_triangle, self_intersecting_pairs, skipped_triangles, triangles_intersect};
 
 fn v(x: f32, y: f32, z: f32) -> Vec3 {
     Vec3::new(x, y, z)
@@ -142,4 +142,17 @@ fn the_bvh_count_equals_the_all_pairs_count() {
     // One flat grid alone never intersects itself.
     let (p, t) = two_grids(12, 0.0, 0.0);
     assert_eq!(count_self_intersections(&p[..144], &t[..t.len() / 2]), 0);
+}
+
+#[test]
+fn segments_against_a_triangle() {
+    let t = floor();
+    assert!(segment_intersects_triangle(v(0.2, -1.0, 0.2), v(0.2, 1.0, 0.2), &t), "through the interior");
+    assert!(segment_intersects_triangle(v(0.5, -1.0, 0.0), v(0.5, 1.0, 0.0), &t), "through an edge");
+    assert!(segment_intersects_triangle(v(0.2, 0.0, 0.2), v(0.2, 1.0, 0.2), &t), "ending on the face");
+    assert!(!segment_intersects_triangle(v(0.2, 0.001, 0.2), v(0.2, 1.0, 0.2), &t), "ending just above");
+    assert!(!segment_intersects_triangle(v(0.8, -1.0, 0.8), v(0.8, 1.0, 0.8), &t), "beside it");
+    assert!(segment_intersects_triangle(v(-1.0, 0.0, 0.5), v(2.0, 0.0, 0.5), &t), "in its plane, across it");
+    assert!(!segment_intersects_triangle(v(-1.0, 0.0, 2.0), v(2.0, 0.0, 2.0), &t), "in its plane, beside it");
+    assert!(!segment_intersects_triangle(v(0.2, -1.0, 0.2), v(0.2, 1.0, 0.2), &[v(0.0, 0.0, 0.0), v(1.0, 0.0, 0.0), v(2.0, 0.0, 0.0)]));
 }

@@ -16,7 +16,7 @@ mod predicates;
 pub mod triangle;
 
 pub use predicates::{orient2d, orient3d};
-pub use triangle::triangles_intersect;
+pub use triangle::{segment_intersects_triangle, triangles_intersect};
 
 use crate::parallel;
 use bvh::{Aabb, Bvh};

@@ -64,9 +64,15 @@ fn segment_triangle_coplanar(p: Vec3, q: Vec3, t: &Triangle, axis: usize) -> boo
     point_in_triangle_2d(t2, p) || (0..3).any(|k| segments_meet_2d(p, q, t2[k], t2[(k + 1) % 3]))
 }
 
+/// True when the closed segment pq and the closed triangle `t` share a point;
+/// false for a degenerate triangle (collinear corners).
+pub fn segment_intersects_triangle(p: Vec3, q: Vec3, t: &Triangle) -> bool {
+    projection_axis(t).is_some_and(|axis| segment_meets_triangle(p, q, t, axis))
+}
+
 /// Closed segment–triangle test; `t` has non-zero area, projecting with
 /// non-zero area when dropping `axis`.
-pub fn segment_meets_triangle(p: Vec3, q: Vec3, t: &Triangle, axis: usize) -> bool {
+pub(crate) fn segment_meets_triangle(p: Vec3, q: Vec3, t: &Triangle, axis: usize) -> bool {
     let (sp, sq) = (orient3d(t[0], t[1], t[2], p), orient3d(t[0], t[1], t[2], q));
     if sp == sq {
         return sp == 0 && segment_triangle_coplanar(p, q, t, axis);

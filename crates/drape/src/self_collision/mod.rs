@@ -78,6 +78,8 @@ pub struct MarbleStats {
     /// Vertices the back-up sent all the way to their start because its
     /// pass cap was reached.
     pub reverted: u32,
+    /// Times the candidate list was rebuilt (0 or 1 per step; summed over a frame).
+    pub rebuilds: u32,
 }
 
 impl MarbleStats {
@@ -87,6 +89,7 @@ impl MarbleStats {
         self.remaining_pairs = later.remaining_pairs;
         self.passes = self.passes.max(later.passes);
         self.reverted = self.reverted.max(later.reverted);
+        self.rebuilds += later.rebuilds;
     }
 }
 
@@ -196,9 +199,12 @@ pub fn respond(model: &Model, settings: &MarbleSettings, start: &[Vec3], state: 
     // targets: the backed-up positions lie between the two.
     let covered = |ws: &Workspace| !backing_up || ws.list.covers(&ws.base, d);
     ws.list.set_drift(&state.positions);
-    if !(ws.list.covers(&state.positions, d) && covered(ws)) {
+    let rebuilds = if ws.list.covers(&state.positions, d) && covered(ws) {
+        0
+    } else {
         ws.list.rebuild(&mut ws.hash, &state.positions, d, keep);
-    }
+        1
+    };
     ws.finder = if covered(ws) { Finder::List } else { Finder::Hash };
     match ws.finder {
         Finder::List => ws.list.overlapping(&state.positions, &mut ws.pairs),
@@ -207,7 +213,7 @@ pub fn respond(model: &Model, settings: &MarbleSettings, start: &[Vec3], state: 
     }
     let found = ws.pairs.len() as u32;
     if found == 0 {
-        return MarbleStats::default();
+        return MarbleStats { rebuilds, ..MarbleStats::default() };
     }
     let positions = &mut state.positions;
     let remaining = match settings.response {
@@ -218,5 +224,5 @@ pub fn respond(model: &Model, settings: &MarbleSettings, start: &[Vec3], state: 
     for &v in &ws.moved_list {
         ws.moved[v as usize] = false;
     }
-    MarbleStats { overlapping_pairs: found, moved: ws.moved_list.len() as u32, remaining_pairs: remaining, passes: ws.passes, reverted: ws.reverted }
+    MarbleStats { overlapping_pairs: found, moved: ws.moved_list.len() as u32, remaining_pairs: remaining, passes: ws.passes, reverted: ws.reverted, rebuilds }
 }
