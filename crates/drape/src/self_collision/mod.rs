@@ -11,8 +11,9 @@
 //! overlapping pairs and resolves them. The pairs come from a list of
 //! candidates (the non-exempt pairs within 1.5·2r, found by the spatial hash
 //! of [`spatial_hash`]) that is kept while no vertex has moved more than r/2
-//! from where the list was made, and rebuilt otherwise; either way they are
-//! exactly the pairs a brute-force search finds.
+//! from where the list was made, relative to the cloth's common drift, and
+//! rebuilt otherwise ([`MarbleStats::rebuilds`]); either way they are exactly
+//! the pairs a brute-force search finds.
 //!
 //! * [`MarbleResponse::BackUp`] (default) backs the vertices up along their
 //!   straight start → end paths; the time stays at the end of the step.
