@@ -6,13 +6,19 @@
 //! files the run wrote are removed.
 
 mod builtin;
+mod camera;
 mod check;
 mod init;
+mod picture;
 mod progress;
+mod render;
+mod render_progress;
 mod report;
 mod run;
+mod run_film;
 mod scene_arg;
 mod torus;
+mod view;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -38,6 +44,16 @@ enum Command {
     /// folder writable; if the simulation blows up, the files already written
     /// are removed and the exit code is 1.
     Run(run::RunArgs),
+    /// Render a scene's run into a picture (.png), an animation (.gif) or a
+    /// video (.mp4, through ffmpeg), or two scenes side by side (--compare).
+    ///
+    /// Needs a Vulkan driver; without a GPU, Mesa's software one works
+    /// (Debian/Ubuntu: apt-get install mesa-vulkan-drivers).
+    Render(render::RenderArgs),
+    /// Open a window on the scene's live simulation: drag the cloth to pull
+    /// it, drag elsewhere to orbit, right-drag to pan, wheel to zoom; space
+    /// play/pause, S one frame, R reset, W wireframe, F frame, Q quit.
+    View(view::ViewArgs),
     /// List the built-in scenes with a one-line description.
     Scenes,
     /// Write a built-in scene as an editable TOML file (and any mesh it uses).
@@ -81,6 +97,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run(args) => run::run(args),
+        Command::Render(args) => render::render(args),
+        Command::View(args) => view::view(args),
         Command::Scenes => {
             for b in builtin::BUILTINS {
                 println!("{:<24} {}", b.name, b.description());

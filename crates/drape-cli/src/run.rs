@@ -42,6 +42,12 @@ pub struct RunArgs {
     /// Print nothing but errors (no progress, no summary).
     #[arg(long, short)]
     pub quiet: bool,
+    /// Also render the run into FILE as it is simulated: .png (the last
+    /// frame, or --frame), .gif or .mp4 (through ffmpeg); see `drape render`.
+    #[arg(long, value_name = "FILE")]
+    pub render: Option<PathBuf>,
+    #[command(flatten)]
+    pub picture: crate::picture::PictureArgs,
 }
 
 pub fn run(args: RunArgs) -> Result<(), Failure> {
@@ -54,10 +60,11 @@ pub fn run(args: RunArgs) -> Result<(), Failure> {
     if let Some(n) = args.threads {
         rayon::ThreadPoolBuilder::new().num_threads(n as usize).build_global().context("cannot start the worker threads").map_err(Failure::Input)?;
     }
+    let mut film = crate::run_film::RunFilm::prepare(args.render.as_deref(), &args.picture, &scene, args.quiet).map_err(Failure::Input)?;
     // Nothing is written before the scene and the folder are known to be good.
     let mut out = OutputDir::prepare(&dir).map_err(Failure::input)?;
     let start = Instant::now();
-    match simulate(&scene, format, &mut out, &args) {
+    match simulate(&scene, format, &mut out, &args, &mut film) {
         Ok(totals) => {
             if !args.quiet {
                 summary(&scene, format, &out, &totals, start.elapsed().as_secs_f64());
@@ -71,13 +78,14 @@ pub fn run(args: RunArgs) -> Result<(), Failure> {
     }
 }
 
-fn simulate(scene: &Scene, format: Format, out: &mut OutputDir, args: &RunArgs) -> anyhow::Result<RunStats> {
+fn simulate(scene: &Scene, format: Format, out: &mut OutputDir, args: &RunArgs, film: &mut Option<crate::run_film::RunFilm>) -> anyhow::Result<RunStats> {
     let model = &scene.model;
     let t = scene.timing;
     let mut exporter = export::exporter(format, Layout::of(model), t.fps);
     let mut state = State::new(model);
     let mut solver = Solver::new(model, scene.solver);
     exporter.frame(out, 0, 0.0, &state.positions)?;
+    film.iter_mut().for_each(|f| f.push(&state));
     let progress = Progress::new(t.frames as u64, args.quiet);
     let mut stats = RunStats::new(model, &state, args.check_intersections);
     for frame in 1..=t.frames as usize {
@@ -90,10 +98,14 @@ fn simulate(scene: &Scene, format: Format, out: &mut OutputDir, args: &RunArgs) 
         };
         let detail = stats.frame(frame as u64, model, &state, &report);
         exporter.frame(out, frame, state.time, &state.positions)?;
+        film.iter_mut().for_each(|f| f.push(&state));
         progress.frame(&FrameStatus { frame: frame as u64, time: state.time, steps: state.step, detail });
     }
     progress.finish();
     exporter.finish(out)?;
+    if let Some(f) = film.take() {
+        f.finish(model)?;
+    }
     stats.finish(model, &state);
     Ok(stats)
 }

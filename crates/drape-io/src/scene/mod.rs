@@ -4,6 +4,7 @@
 //! included, and reports the first problem with its file, line, column and
 //! field path.
 
+mod camera;
 mod collider;
 mod convert;
 mod document;
@@ -11,6 +12,7 @@ mod files;
 mod schema;
 mod self_collision;
 
+pub use camera::SceneCamera;
 pub use convert::Timing;
 pub use files::{DirFiles, EmbeddedFiles, SceneFiles};
 
@@ -34,6 +36,8 @@ pub struct Scene {
     pub format: Format,
     /// `[output] dir` as written (relative to the current folder), if given.
     pub output_dir: Option<PathBuf>,
+    /// `[camera]`, if given: where pictures are taken from.
+    pub camera: Option<SceneCamera>,
 }
 
 /// Reads and validates a scene file; files it names are relative to its folder.
@@ -64,6 +68,7 @@ pub fn parse_scene(name: &str, label: &str, text: &str, files: &dyn SceneFiles) 
         let span = e.span().unwrap_or(0..0);
         invalid_at(Some(&doc), span.clone(), doc.path_at(&span), e.message().to_string())
     })?;
+    let camera = camera::convert(file.camera.as_ref()).map_err(|(path, message)| invalid_at(Some(&doc), doc.span_of(&path), path, message))?;
     let converted = convert::convert(&file, files).map_err(|f| match f {
         convert::Failure::Field { path, message } => invalid_at(Some(&doc), doc.span_of(&path), path, message),
         convert::Failure::Mesh { path, error } => SceneError::Mesh { location: doc.location(doc.span_of(&path).start), field: path, error: Box::new(error) },
@@ -80,6 +85,7 @@ pub fn parse_scene(name: &str, label: &str, text: &str, files: &dyn SceneFiles) 
         timing: converted.timing,
         format: file.output.format.unwrap_or_default(),
         output_dir: file.output.dir.map(PathBuf::from),
+        camera,
     })
 }
 

@@ -25,6 +25,8 @@ pub struct SceneFile {
     pub self_collision: Option<SelfCollisionSection>,
     #[serde(default)]
     pub output: OutputSection,
+    /// Where pictures are taken from (optional).
+    pub camera: Option<super::camera::CameraSection>,
 }
 
 #[derive(Debug, Default, Deserialize)]

@@ -1,0 +1,74 @@
+//! `drape render` and `drape run --render` write pictures that show the cloth.
+
+mod render_common;
+
+use render_common::*;
+
+#[test]
+fn a_png_of_drape_on_sphere_has_the_size_and_shows_the_cloth() {
+    let dir = scratch("render-png");
+    let out = drape(&dir, &["render", "drape-on-sphere", "--out", "x.png", "--size", "160x100", "--frames", "6", "--quiet"]);
+    if no_adapter_here(&out) {
+        return;
+    }
+    assert!(out.status.success(), "{}", log(&out));
+    let img = image::open(dir.join("x.png")).unwrap().to_rgba8();
+    assert_eq!(img.dimensions(), (160, 100));
+    let (others, front) = (not_background(&img), front_coloured(&img));
+    assert!(others > 160 * 100 / 4, "only {others} pixels differ from the background");
+    // The cloth is framed on the run: a plausible share of the picture, neither a speck nor all of it.
+    assert!(front > 160 * 100 / 50 && front < 160 * 100 * 3 / 4, "the cloth's front colour covers {front} pixels");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+fn gif_frames(path: &std::path::Path) -> Vec<image::RgbaImage> {
+    use image::AnimationDecoder;
+    let file = std::io::BufReader::new(std::fs::File::open(path).unwrap());
+    image::codecs::gif::GifDecoder::new(file).unwrap().into_frames().map(|f| f.unwrap().into_buffer()).collect()
+}
+
+#[test]
+fn a_gif_holds_frames_zero_to_n_and_the_cloth_moves() {
+    let dir = scratch("render-gif");
+    let out = drape(&dir, &["render", "drape-on-sphere", "--out", "s.gif", "--size", "96x64", "--frames", "4", "--fps", "10"]);
+    if no_adapter_here(&out) {
+        return;
+    }
+    assert!(out.status.success(), "{}", log(&out));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("5 picture(s)"), "{}", log(&out));
+    let frames = gif_frames(&dir.join("s.gif"));
+    assert_eq!(frames.len(), 5, "--frames 4 is frames 0..=4");
+    assert!(frames.iter().all(|f| f.dimensions() == (96, 64)));
+    assert_ne!(frames[0], frames[4], "the cloth falls between the first and the last frame");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn run_with_render_writes_the_cache_and_the_film_from_one_simulation() {
+    let dir = scratch("run-render");
+    let out = drape(&dir, &["run", "drape-on-sphere", "--frames", "3", "--out", "cache", "--render", "r.gif", "--size", "64x48"]);
+    if no_adapter_here(&out) {
+        return;
+    }
+    assert!(out.status.success(), "{}", log(&out));
+    let objs = std::fs::read_dir(dir.join("cache")).unwrap().filter(|e| e.as_ref().unwrap().path().extension().is_some_and(|x| x == "obj")).count();
+    assert_eq!(objs, 4);
+    assert_eq!(gif_frames(&dir.join("r.gif")).len(), 4, "one picture per written frame");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn compare_puts_two_runs_side_by_side() {
+    let dir = scratch("render-compare");
+    let out = drape(&dir, &["render", "--compare", "pinned-middle-no-self", "pinned-middle", "--out", "c.png", "--size", "120x90", "--frames", "2", "-q"]);
+    if no_adapter_here(&out) {
+        return;
+    }
+    assert!(out.status.success(), "{}", log(&out));
+    let img = image::open(dir.join("c.png")).unwrap().to_rgba8();
+    assert!(img.width() >= 240 && img.height() > 90, "two 120x90 sides and a label band, got {:?}", img.dimensions());
+    let (w, h) = img.dimensions();
+    let half = |x0: u32| image::imageops::crop_imm(&img, x0, 0, w / 2, h).to_image();
+    assert!(front_coloured(&half(0)) > 100 && front_coloured(&half(w / 2)) > 100, "each side shows its cloth");
+    let _ = std::fs::remove_dir_all(&dir);
+}
