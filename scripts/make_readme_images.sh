@@ -11,15 +11,15 @@ cd "$(dirname "$0")/.."
 out=docs/images
 mkdir -p "$out"
 
-if cargo run -q -p drape-cli -- render --help >/dev/null 2>&1; then
-  drape() { cargo run -q -p drape-cli -- "$@"; }
-  drape render drape-on-sphere --out "$out/drape-on-sphere.gif" --size 288x180 --fps 10
-  drape render drape-on-sphere --out "$out/drape-on-sphere.png" --size 640x400
-  drape render --compare pinned-middle-no-self pinned-middle --out "$out/pinned-middle-compare.png" --size 400x300
-else
-  # Until the command line has `drape render`: the same film API, called directly.
-  cargo run -q -p drape-render --example readme_images -- "$out"
+# The drape binary: $DRAPE if set, else built here (dev profile; its
+# dependencies are optimised, see Cargo.toml).
+if [ -z "${DRAPE:-}" ]; then
+  cargo build -q -p drape-cli
+  DRAPE=target/debug/drape
 fi
+"$DRAPE" render drape-on-sphere --out "$out/drape-on-sphere.gif" --size 288x180 --fps 10 --quiet
+"$DRAPE" render drape-on-sphere --out "$out/drape-on-sphere.png" --size 640x400 --quiet
+"$DRAPE" render --compare pinned-middle-no-self pinned-middle --out "$out/pinned-middle-compare.png" --size 400x300 --quiet
 
 status=0
 for f in drape-on-sphere.gif drape-on-sphere.png pinned-middle-compare.png; do

@@ -21,7 +21,9 @@ pub struct PictureArgs {
     #[arg(long, value_name = "WxH")]
     pub size: Option<String>,
     /// Frame rate of a .gif or .mp4 [frames/s], 1 to 1000. Default: the
-    /// scene's frame rate, so the animation plays in real time.
+    /// scene's frame rate. Below it, only every k-th frame is kept (k = the
+    /// scene's rate / N, rounded down) so the animation still plays in
+    /// about real time, and is k times smaller.
     #[arg(long, value_name = "N")]
     pub fps: Option<u32>,
     /// Draw every cloth edge over the shading.
@@ -103,6 +105,22 @@ fn check_ffmpeg(out: &Path, e: &EncoderSettings) -> anyhow::Result<()> {
     }
 }
 
+/// Every how many frames of a run at `scene_fps` an animation at `fps` keeps one (≥ 1).
+pub fn frame_step(scene_fps: f32, fps: u32) -> usize {
+    ((scene_fps / fps as f32).floor() as usize).max(1)
+}
+
+/// The frames an animation at `settings`' rate keeps of a run at `scene_fps`:
+/// frame 0 and every `frame_step`-th after it. A `.png` keeps them all (its
+/// `--frame` counts the run's frames).
+pub fn thin(frames: Vec<Frame>, out: &Path, scene_fps: f32, settings: &FilmSettings) -> Vec<Frame> {
+    let step = frame_step(scene_fps, settings.encoder.fps);
+    if step == 1 || matches!(OutputKind::from_path(out), Ok(OutputKind::Png)) {
+        return frames;
+    }
+    frames.into_iter().step_by(step).collect()
+}
+
 /// The frames of a run, kept for the renderer.
 #[derive(Default)]
 pub struct Recording {
@@ -118,6 +136,19 @@ impl Recording {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_lower_frame_rate_keeps_every_kth_frame_from_the_first() {
+        assert_eq!(frame_step(30.0, 30), 1);
+        assert_eq!(frame_step(30.0, 60), 1);
+        assert_eq!(frame_step(30.0, 10), 3);
+        assert_eq!(frame_step(30.0, 12), 2);
+        let run: Vec<Frame> = (0..10).map(|i| Frame { time: i as f64, positions: vec![] }).collect();
+        let gif = FilmSettings { encoder: EncoderSettings { fps: 10, ..EncoderSettings::default() }, ..FilmSettings::default() };
+        let kept: Vec<f64> = thin(run.clone(), Path::new("a.gif"), 30.0, &gif).iter().map(|f| f.time).collect();
+        assert_eq!(kept, [0.0, 3.0, 6.0, 9.0]);
+        assert_eq!(thin(run, Path::new("a.png"), 30.0, &gif).len(), 10);
+    }
 
     #[test]
     fn sizes_parse_and_out_of_range_sides_are_refused() {

@@ -3,7 +3,7 @@
 
 use crate::Failure;
 use crate::camera;
-use crate::picture::{PictureArgs, Recording};
+use crate::picture::{PictureArgs, Recording, thin};
 use crate::progress::{FrameStatus, Progress};
 use crate::render_progress::RenderProgress;
 use crate::scene_arg;
@@ -53,7 +53,7 @@ pub fn render(args: RenderArgs) -> Result<(), Failure> {
         (Some(name), None) => {
             let scene = load(name)?;
             let settings = args.picture.settings_for(&args.out, &scene).map_err(Failure::Input)?;
-            let frames = record(&scene, args.quiet).map_err(Failure::Run)?;
+            let frames = thin(record(&scene, args.quiet).map_err(Failure::Run)?, &args.out, scene.timing.fps, &settings);
             let simulated = start.elapsed().as_secs_f64();
             // A .png renders one frame, at the end: no bar.
             let progress = RenderProgress::new(args.quiet || is_png(&args));
@@ -68,6 +68,8 @@ pub fn render(args: RenderArgs) -> Result<(), Failure> {
             let spec = camera::spec(a.camera.or(b.camera));
             let settings = args.picture.settings(&args.out, a.timing.fps, spec, frames).map_err(Failure::Input)?;
             let (fa, fb) = (record(&a, args.quiet).map_err(Failure::Run)?, record(&b, args.quiet).map_err(Failure::Run)?);
+            let (fa, fb) = (thin(fa, &args.out, a.timing.fps, &settings), thin(fb, &args.out, b.timing.fps, &settings));
+            let frames = fa.len().max(fb.len());
             let simulated = start.elapsed().as_secs_f64();
             let progress = RenderProgress::new(args.quiet || is_png(&args));
             let written = write_comparison(&args.out, (&a.model, &fa, &a.name), (&b.model, &fb, &b.name), &settings, &mut |d, n| progress.update(d, n));

@@ -2,7 +2,7 @@
 //! and rendered at the end, framed on the whole run, with no second
 //! simulation.
 
-use crate::picture::{PictureArgs, Recording};
+use crate::picture::{PictureArgs, Recording, thin};
 use crate::render_progress::RenderProgress;
 use anyhow::bail;
 use drape::{Model, State};
@@ -16,6 +16,8 @@ pub struct RunFilm {
     path: PathBuf,
     settings: FilmSettings,
     recording: Recording,
+    /// The scene's frame rate [frames/s].
+    scene_fps: f32,
     quiet: bool,
 }
 
@@ -31,7 +33,7 @@ impl RunFilm {
             return Ok(None);
         };
         let settings = picture.settings_for(path, scene)?;
-        Ok(Some(RunFilm { path: path.to_path_buf(), settings, recording: Recording::default(), quiet }))
+        Ok(Some(RunFilm { path: path.to_path_buf(), settings, recording: Recording::default(), scene_fps: scene.timing.fps, quiet }))
     }
 
     /// Keeps the frame just simulated (or the initial state).
@@ -44,11 +46,12 @@ impl RunFilm {
         let start = Instant::now();
         let png = matches!(OutputKind::from_path(&self.path), Ok(OutputKind::Png));
         let progress = RenderProgress::new(self.quiet || png);
-        let written = write_film(&self.path, model, &self.recording.frames, &self.settings, &mut |d, n| progress.update(d, n));
+        let frames = thin(self.recording.frames, &self.path, self.scene_fps, &self.settings);
+        let written = write_film(&self.path, model, &frames, &self.settings, &mut |d, n| progress.update(d, n));
         progress.finish();
         written?;
         if !self.quiet {
-            let pictures = if png { 1 } else { self.recording.frames.len() };
+            let pictures = if png { 1 } else { frames.len() };
             let s = start.elapsed().as_secs_f64();
             println!("rendered {} ({pictures} picture(s)) in {s:.2} s ({:.0} ms per picture)", self.path.display(), s * 1e3 / pictures as f64);
         }

@@ -60,3 +60,13 @@ fn mp4_without_ffmpeg_suggests_a_gif() {
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_bad_camera_in_the_scene_is_refused_at_its_line_and_field() {
+    let scene = std::env::temp_dir().join(format!("drape-cli-bad-camera-{}.toml", std::process::id()));
+    let text = "[[cloth]]\ngrid = { width = 1.0, height = 1.0, nx = 4, ny = 4 }\n\n[camera]\nposition = [0.0, 1.0, 2.0]\ntarget = [0.0, 0.0, 0.0]\nfov = 200\n";
+    std::fs::write(&scene, text).unwrap();
+    let path = scene.to_str().unwrap();
+    refused(&["render", path, "--out", "x.png"], "camera", &format!("{path}:7:7: camera.fov: expected a field of view between 0 and 180 degrees"));
+    let _ = std::fs::remove_file(&scene);
+}

@@ -30,7 +30,7 @@ fn gif_frames(path: &std::path::Path) -> Vec<image::RgbaImage> {
 #[test]
 fn a_gif_holds_frames_zero_to_n_and_the_cloth_moves() {
     let dir = scratch("render-gif");
-    let out = drape(&dir, &["render", "drape-on-sphere", "--out", "s.gif", "--size", "96x64", "--frames", "4", "--fps", "10"]);
+    let out = drape(&dir, &["render", "drape-on-sphere", "--out", "s.gif", "--size", "96x64", "--frames", "4"]);
     if no_adapter_here(&out) {
         return;
     }
@@ -40,6 +40,10 @@ fn a_gif_holds_frames_zero_to_n_and_the_cloth_moves() {
     assert_eq!(frames.len(), 5, "--frames 4 is frames 0..=4");
     assert!(frames.iter().all(|f| f.dimensions() == (96, 64)));
     assert_ne!(frames[0], frames[4], "the cloth falls between the first and the last frame");
+    // At 10 fps of a 30 fps scene, every third frame: 0, 3, 6.
+    let out = drape(&dir, &["render", "drape-on-sphere", "--out", "t.gif", "--size", "96x64", "--frames", "6", "--fps", "10", "-q"]);
+    assert!(out.status.success(), "{}", log(&out));
+    assert_eq!(gif_frames(&dir.join("t.gif")).len(), 3, "frames 0, 3 and 6");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -70,5 +74,23 @@ fn compare_puts_two_runs_side_by_side() {
     let (w, h) = img.dimensions();
     let half = |x0: u32| image::imageops::crop_imm(&img, x0, 0, w / 2, h).to_image();
     assert!(front_coloured(&half(0)) > 100 && front_coloured(&half(w / 2)) > 100, "each side shows its cloth");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn an_mp4_is_written_through_ffmpeg_when_it_is_installed() {
+    if std::process::Command::new("ffmpeg").arg("-version").output().is_err() {
+        assert_ne!(std::env::var("CI").as_deref(), Ok("true"), "CI must install ffmpeg (Debian package `ffmpeg`)");
+        eprintln!("SKIPPED: ffmpeg is not installed");
+        return;
+    }
+    let dir = scratch("render-mp4");
+    let out = drape(&dir, &["render", "hanging", "--out", "h.mp4", "--size", "95x63", "--frames", "3", "-q"]);
+    if no_adapter_here(&out) {
+        return;
+    }
+    assert!(out.status.success(), "{}", log(&out));
+    let bytes = std::fs::read(dir.join("h.mp4")).unwrap();
+    assert!(bytes.len() > 100 && &bytes[4..8] == b"ftyp", "an MP4 starts with its ftyp box");
     let _ = std::fs::remove_dir_all(&dir);
 }
