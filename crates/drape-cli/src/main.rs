@@ -1,22 +1,28 @@
 //! `drape`: runs cloth scenes and writes animation caches.
 //!
 //! Exit codes: 0 success, 2 bad input (arguments, scene, mesh, output
-//! folder), 1 a simulation that failed (the blow-up guard stopped it) or
-//! output that could not be written mid-run; in both failure cases the
-//! files the run wrote are removed.
+//! folder, checkpoint, a run past the disk or memory guard rails), 1 a
+//! simulation that failed (the blow-up guard stopped it) or output that could
+//! not be written mid-run (in both failure cases the files the run wrote are
+//! removed), 130 a run interrupted by SIGINT or SIGTERM (its frames so far
+//! and a checkpoint are kept; `drape resume DIR` continues it).
 
+mod budget;
 mod builtin;
 mod camera;
 mod check;
 mod init;
+mod interrupt;
 mod picture;
 mod progress;
 mod render;
 mod render_progress;
 mod report;
+mod resume;
 mod run;
 mod run_film;
 mod scene_arg;
+mod session;
 mod torus;
 mod view;
 
@@ -44,6 +50,14 @@ enum Command {
     /// folder writable; if the simulation blows up, the files already written
     /// are removed and the exit code is 1.
     Run(run::RunArgs),
+    /// Continue a run from the checkpoint in its output folder.
+    ///
+    /// The checkpoint (DIR/checkpoint.drape, written by `drape run
+    /// --checkpoint-every N` and by an interrupted run) holds the scene and
+    /// the full simulation state, so nothing else is needed; the frames
+    /// written are bit-identical to those of a run that was never stopped.
+    /// Exit codes as for `run`.
+    Resume(resume::ResumeArgs),
     /// Render a scene's run into a picture (.png), an animation (.gif) or a
     /// video (.mp4, through ffmpeg), or two scenes side by side (--compare).
     ///
@@ -85,6 +99,8 @@ pub enum Failure {
     Input(anyhow::Error),
     /// The simulation (or writing its output) failed: exit code 1.
     Run(anyhow::Error),
+    /// SIGINT or SIGTERM stopped the run after a checkpoint: exit code 130.
+    Interrupted(String),
 }
 
 impl Failure {
@@ -97,6 +113,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run(args) => run::run(args),
+        Command::Resume(args) => resume::resume(args),
         Command::Render(args) => render::render(args),
         Command::View(args) => view::view(args),
         Command::Scenes => {
@@ -118,6 +135,10 @@ fn main() -> ExitCode {
         Err(Failure::Run(e)) => {
             eprintln!("error: {e:#}");
             ExitCode::from(1)
+        }
+        Err(Failure::Interrupted(message)) => {
+            eprintln!("{message}");
+            ExitCode::from(interrupt::EXIT_INTERRUPTED)
         }
     }
 }

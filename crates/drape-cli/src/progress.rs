@@ -7,6 +7,8 @@ use std::time::{Duration, Instant};
 
 pub struct Progress {
     kind: Kind,
+    /// The frame the run starts from (0, or a checkpoint's frame).
+    first: u64,
     frames: u64,
     start: Instant,
 }
@@ -22,14 +24,20 @@ pub struct FrameStatus {
     pub frame: u64,
     /// Simulated time [s].
     pub time: f64,
-    /// Solver steps taken so far.
+    /// Solver steps taken so far in this session.
     pub steps: u64,
     /// Extra per-frame facts (contacts, marbles), may be empty.
     pub detail: String,
 }
 
 impl Progress {
+    /// Progress of frames `1..=frames`.
     pub fn new(frames: u64, quiet: bool) -> Progress {
+        Self::resumed(0, frames, quiet)
+    }
+
+    /// Progress of frames `first + 1..=frames` (a run resumed at `first`).
+    pub fn resumed(first: u64, frames: u64, quiet: bool) -> Progress {
         let kind = if quiet {
             Kind::Quiet
         } else if std::io::stderr().is_terminal() {
@@ -38,12 +46,13 @@ impl Progress {
                 .unwrap_or_else(|_| ProgressStyle::default_bar())
                 .progress_chars("=> ");
             bar.set_style(style);
+            bar.set_position(first);
             bar.enable_steady_tick(Duration::from_millis(200));
             Kind::Bar(bar)
         } else {
             Kind::Lines
         };
-        Progress { kind, frames, start: Instant::now() }
+        Progress { kind, first, frames, start: Instant::now() }
     }
 
     /// Reports a finished frame.
@@ -61,7 +70,8 @@ impl Progress {
                 }
             }
             Kind::Lines => {
-                let eta = if s.frame > 0 { elapsed / s.frame as f64 * (self.frames - s.frame) as f64 } else { 0.0 };
+                let done = s.frame.saturating_sub(self.first);
+                let eta = if done > 0 { elapsed / done as f64 * self.frames.saturating_sub(s.frame) as f64 } else { 0.0 };
                 eprintln!(
                     "frame {}/{}  t = {:.3} s  {:.0} steps/s  ETA {:.1} s{sep}{}",
                     s.frame, self.frames, s.time, rate, eta, s.detail

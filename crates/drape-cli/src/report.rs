@@ -3,6 +3,7 @@
 //! overlaps and self-intersections.
 
 use drape::{Model, State, StepReport};
+use drape_io::{Format, OutputDir, Scene};
 
 /// Per-frame facts gathered over a run.
 #[derive(Default)]
@@ -107,4 +108,28 @@ impl RunStats {
         }
         out
     }
+}
+
+/// The summary on stdout at the end of a run (or of its resumed part, from
+/// frame `first`).
+pub fn summary(scene: &Scene, format: Format, out: &OutputDir, t: &RunStats, wall: f64, first: u32) {
+    let timing = scene.timing;
+    let frames = timing.frames - first;
+    let steps = frames as u64 * timing.substeps as u64;
+    let resumed = if first > 0 { format!(", resumed at frame {first}") } else { String::new() };
+    println!(
+        "{}: {} frames{resumed}, {:.3} s simulated in {} steps of {:.4} ms ({})",
+        scene.name,
+        frames,
+        frames as f64 / timing.fps as f64,
+        steps,
+        timing.dt() as f64 * 1e3,
+        scene.solver.integrator.name()
+    );
+    println!("wall time {:.2} s, {:.0} steps/s", wall, steps as f64 / wall.max(1e-9));
+    println!("max strain {:.2} %, energy at the end {:.6} J (kinetic {:.6} J)", t.max_strain * 100.0, t.energy, t.kinetic);
+    for line in t.extra_lines() {
+        println!("{line}");
+    }
+    println!("wrote {} {} file(s) to {}", out.written().len(), format.name().to_uppercase(), out.path().display());
 }

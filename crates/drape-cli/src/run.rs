@@ -1,16 +1,18 @@
-//! `drape run`: load, check the output folder, simulate, export, summarise.
+//! `drape run`: load and check the scene, check the guard rails (disk,
+//! memory) and the output folder, simulate, export, summarise.
 
 use crate::Failure;
-use crate::progress::{FrameStatus, Progress};
-use crate::report::RunStats;
-use crate::scene_arg;
+use crate::interrupt::Interrupt;
+use crate::session::{FrameObserver, Outcome, Session};
+use crate::{budget, report, scene_arg};
 use anyhow::{Context, anyhow};
 use clap::Args;
 use clap::builder::{PossibleValuesParser, TypedValueParser};
-use drape::{Solver, State};
+use drape::{Model, State};
+use drape_io::OutputDir;
+use drape_io::checkpoint::{CHECKPOINT_FILE_NAME, RunSettings};
 use drape_io::export::{self, Format, Layout};
-use drape_io::{OutputDir, Scene};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 #[derive(Args)]
@@ -39,9 +41,20 @@ pub struct RunArgs {
     /// vertex) after every frame, and report them per frame and at the end.
     #[arg(long)]
     pub check_intersections: bool,
-    /// Print nothing but errors (no progress, no summary).
+    /// Print nothing but errors (no progress, no summary, no warnings).
     #[arg(long, short)]
     pub quiet: bool,
+    /// Write a checkpoint (DIR/checkpoint.drape: the full simulation state)
+    /// every N frames and after the last one, so that `drape resume DIR` can
+    /// continue after a crash or extend the run. A checkpoint is also written
+    /// when the run is interrupted (Ctrl-C, SIGTERM), with or without this.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub checkpoint_every: Option<u32>,
+    /// Run even if the output is estimated above 2 GiB, or the memory needed
+    /// above what the machine has available, and start over in a folder that
+    /// holds an earlier run's checkpoint (which is removed).
+    #[arg(long)]
+    pub force: bool,
     /// Also render the run into FILE as it is simulated: .png (the last
     /// frame, or --frame), .gif or .mp4 (through ffmpeg); see `drape render`.
     #[arg(long, value_name = "FILE")]
@@ -51,26 +64,57 @@ pub struct RunArgs {
 }
 
 pub fn run(args: RunArgs) -> Result<(), Failure> {
-    let mut scene = scene_arg::load(&args.scene).map_err(Failure::Input)?;
-    if let Some(n) = args.frames {
-        scene.timing.frames = n;
-    }
-    let format = args.format.unwrap_or(scene.format);
-    let dir = args.out.clone().or_else(|| scene.output_dir.clone()).unwrap_or_else(|| PathBuf::from("out").join(&scene.name));
+    let plan = scene_arg::plan(&args.scene).map_err(Failure::Input)?;
+    let frames = args.frames.unwrap_or(plan.timing.frames);
+    let format = args.format.unwrap_or(plan.format);
+    let dir = args.out.clone().or_else(|| plan.output_dir.clone()).unwrap_or_else(|| PathBuf::from("out").join(&plan.name));
+    // Guard rails from the scene's size, before anything big is allocated.
+    let source_bytes = plan.source.text.len() + plan.source.files.iter().map(|f| f.1.len()).sum::<usize>();
+    let estimate = budget::estimate(plan.size, format, frames, true, source_bytes as u64);
+    budget::check(estimate, frames, format, &dir, args.force).map_err(Failure::Input)?;
+    let mut scene = plan.build().map_err(Failure::input)?;
+    scene.timing.frames = frames;
     if let Some(n) = args.threads {
         rayon::ThreadPoolBuilder::new().num_threads(n as usize).build_global().context("cannot start the worker threads").map_err(Failure::Input)?;
     }
-    let mut film = crate::run_film::RunFilm::prepare(args.render.as_deref(), &args.picture, &scene, args.quiet).map_err(Failure::Input)?;
+    let film = crate::run_film::RunFilm::prepare(args.render.as_deref(), &args.picture, &scene, args.quiet).map_err(Failure::Input)?;
+    if dir.join(CHECKPOINT_FILE_NAME).exists() && !args.force {
+        return Err(Failure::Input(anyhow!(
+            "{}: holds the checkpoint of an earlier run: continue it with `drape resume {}`, or pass --force to start over",
+            dir.display(),
+            dir.display()
+        )));
+    }
+    let interrupt = Interrupt::install().context("cannot install the Ctrl-C handler").map_err(Failure::Run)?;
     // Nothing is written before the scene and the folder are known to be good.
     let mut out = OutputDir::prepare(&dir).map_err(Failure::input)?;
+    out.remove_earlier(CHECKPOINT_FILE_NAME).map_err(Failure::input)?;
+    if !args.quiet {
+        for w in &scene.warnings {
+            eprintln!("warning: {w}");
+        }
+    }
+    let run = RunSettings { frames, format, checkpoint_every: args.checkpoint_every.unwrap_or(0), check_intersections: args.check_intersections };
     let start = Instant::now();
-    match simulate(&scene, format, &mut out, &args, &mut film) {
-        Ok(totals) => {
-            if !args.quiet {
-                summary(&scene, format, &out, &totals, start.elapsed().as_secs_f64());
+    let exporter = export::exporter(format, Layout::of(&scene.model), scene.timing.fps);
+    let mut film = Film(film);
+    let mut session = Session { scene: &scene, run, out: &mut out, quiet: args.quiet, interrupt: &interrupt, observer: &mut film };
+    let outcome = session.simulate(State::new(&scene.model), 0, exporter);
+    finish(outcome, &scene, run, &mut out, args.quiet, start, 0)
+}
+
+/// Reports how a session ended and turns it into the exit status: the
+/// summary, the interruption's message (exit code 130), or a failure (the
+/// files this run wrote are removed, exit code 1).
+pub fn finish(outcome: anyhow::Result<Outcome>, scene: &drape_io::Scene, run: RunSettings, out: &mut OutputDir, quiet: bool, start: Instant, first: u32) -> Result<(), Failure> {
+    match outcome {
+        Ok(Outcome::Finished(stats)) => {
+            if !quiet {
+                report::summary(scene, run.format, out, &stats, start.elapsed().as_secs_f64(), first);
             }
             Ok(())
         }
+        Ok(Outcome::Interrupted { frame }) => Err(Failure::Interrupted(interrupted_message(out.path(), frame, run.frames))),
         Err(e) => {
             out.abort();
             Err(Failure::Run(e))
@@ -78,53 +122,27 @@ pub fn run(args: RunArgs) -> Result<(), Failure> {
     }
 }
 
-fn simulate(scene: &Scene, format: Format, out: &mut OutputDir, args: &RunArgs, film: &mut Option<crate::run_film::RunFilm>) -> anyhow::Result<RunStats> {
-    let model = &scene.model;
-    let t = scene.timing;
-    let mut exporter = export::exporter(format, Layout::of(model), t.fps);
-    let mut state = State::new(model);
-    let mut solver = Solver::new(model, scene.solver);
-    exporter.frame(out, 0, 0.0, &state.positions)?;
-    film.iter_mut().for_each(|f| f.push(&state));
-    let progress = Progress::new(t.frames as u64, args.quiet);
-    let mut stats = RunStats::new(model, &state, args.check_intersections);
-    for frame in 1..=t.frames as usize {
-        let report = match solver.frame(model, &mut state, t.frame_dt(), t.substeps) {
-            Ok(r) => r,
-            Err(e) => {
-                progress.finish();
-                return Err(anyhow!(e));
-            }
-        };
-        let detail = stats.frame(frame as u64, model, &state, &report);
-        exporter.frame(out, frame, state.time, &state.positions)?;
-        film.iter_mut().for_each(|f| f.push(&state));
-        progress.frame(&FrameStatus { frame: frame as u64, time: state.time, steps: state.step, detail });
-    }
-    progress.finish();
-    exporter.finish(out)?;
-    if let Some(f) = film.take() {
-        f.finish(model)?;
-    }
-    stats.finish(model, &state);
-    Ok(stats)
+fn interrupted_message(dir: &Path, frame: u32, frames: u32) -> String {
+    format!(
+        "interrupted after frame {frame} of {frames}: frames 0..={frame} and a checkpoint are in {}; continue with `drape resume {}`",
+        dir.display(),
+        dir.display()
+    )
 }
 
-fn summary(scene: &Scene, format: Format, out: &OutputDir, t: &RunStats, wall: f64) {
-    let timing = scene.timing;
-    println!(
-        "{}: {} frames, {:.3} s simulated in {} steps of {:.4} ms ({})",
-        scene.name,
-        timing.frames,
-        timing.frames as f64 / timing.fps as f64,
-        t.steps,
-        timing.dt() as f64 * 1e3,
-        scene.solver.integrator.name()
-    );
-    println!("wall time {:.2} s, {:.0} steps/s", wall, t.steps as f64 / wall.max(1e-9));
-    println!("max strain {:.2} %, energy at the end {:.6} J (kinetic {:.6} J)", t.max_strain * 100.0, t.energy, t.kinetic);
-    for line in t.extra_lines() {
-        println!("{line}");
+/// The `--render` film, if any, as the session's frame observer.
+struct Film(Option<crate::run_film::RunFilm>);
+
+impl FrameObserver for Film {
+    fn frame(&mut self, state: &State) {
+        if let Some(f) = &mut self.0 {
+            f.push(state);
+        }
     }
-    println!("wrote {} {} file(s) to {}", out.written().len(), format.name().to_uppercase(), out.path().display());
+    fn finish(&mut self, model: &Model) -> anyhow::Result<()> {
+        match self.0.take() {
+            Some(f) => f.finish(model),
+            None => Ok(()),
+        }
+    }
 }

@@ -26,8 +26,9 @@ impl fmt::Display for Location {
 /// A mesh (OBJ) file that cannot be used.
 #[derive(Debug, Error)]
 pub enum MeshError {
-    #[error("{file}: cannot read the mesh file: {source}")]
-    Read { file: String, source: std::io::Error },
+    /// `error` is not a `source`: the message already says it, once.
+    #[error("{file}: cannot read the mesh file: {error}")]
+    Read { file: String, error: std::io::Error },
     /// Something wrong at a line of the file (or at its end, for a file
     /// that lacks something).
     #[error("{location}: {message}")]
@@ -37,8 +38,9 @@ pub enum MeshError {
 /// A scene that cannot be loaded.
 #[derive(Debug, Error)]
 pub enum SceneError {
-    #[error("{file}: cannot read the scene file: {source}")]
-    Read { file: String, source: std::io::Error },
+    /// `error` is not a `source`: the message already says it, once.
+    #[error("{file}: cannot read the scene file: {error}")]
+    Read { file: String, error: std::io::Error },
     /// A syntax error, a wrong type, an unknown field or a value out of range.
     #[error("{}", invalid_line(location, field, message))]
     Invalid { location: Location, field: String, message: String },
@@ -65,8 +67,8 @@ impl SceneError {
 /// Writing the output failed.
 #[derive(Debug, Error)]
 pub enum ExportError {
-    #[error("{path}: {what}: {source}")]
-    Io { path: String, what: &'static str, source: std::io::Error },
+    #[error("{path}: {what}: {error}")]
+    Io { path: String, what: &'static str, error: std::io::Error },
     /// A value that no file may hold (NaN or infinity); the guard should have
     /// stopped the simulation before this.
     #[error("frame {frame}: vertex {vertex} has a non-finite position; nothing was written for this frame")]
@@ -76,7 +78,7 @@ pub enum ExportError {
 }
 
 impl ExportError {
-    pub(crate) fn io(path: &std::path::Path, what: &'static str, source: std::io::Error) -> Self {
-        ExportError::Io { path: path.display().to_string(), what, source }
+    pub(crate) fn io(path: &std::path::Path, what: &'static str, error: std::io::Error) -> Self {
+        ExportError::Io { path: path.display().to_string(), what, error }
     }
 }

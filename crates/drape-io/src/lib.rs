@@ -6,11 +6,14 @@
 //! - [`mesh`]: a small OBJ reader (errors with file and line) and writer.
 //! - [`export`]: OBJ and binary PLY sequences and a single animated GLB, each
 //!   file written atomically, with cleanup of a failed run's files.
+//! - [`checkpoint`]: the versioned binary file from which a run resumes.
 
+pub mod checkpoint;
 pub mod error;
 pub mod export;
 pub mod mesh;
 pub mod scene;
+pub mod text;
 
 pub use error::{ExportError, Location, MeshError, SceneError};
 pub use export::{Exporter, Format, Layout, OutputDir};

@@ -56,3 +56,36 @@ pub fn edited_hanging(edit: impl Fn(&str) -> String) -> String {
     assert_ne!(out, text, "the edit changed the scene");
     out
 }
+
+/// Starts `drape ARGS` in `dir` without waiting for it.
+pub fn spawn_drape(dir: &Path, args: &[&str]) -> std::process::Child {
+    Command::new(env!("CARGO_BIN_EXE_drape"))
+        .args(args)
+        .current_dir(dir)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the drape binary starts")
+}
+
+/// Waits until `path` exists (polling every 5 ms), at most `seconds`.
+pub fn wait_for(path: &Path, seconds: u64) -> bool {
+    let end = std::time::Instant::now() + std::time::Duration::from_secs(seconds);
+    while std::time::Instant::now() < end {
+        if path.exists() {
+            return true;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    path.exists()
+}
+
+/// Asserts that frames 0..=last of `ext` are byte-for-byte the same in both folders.
+pub fn assert_same_frames(a: &Path, b: &Path, last: usize, ext: &str) {
+    for k in 0..=last {
+        let name = format!("frame_{k:04}.{ext}");
+        let (x, y) = (std::fs::read(a.join(&name)), std::fs::read(b.join(&name)));
+        let (x, y) = (x.unwrap_or_else(|e| panic!("{}: {e}", a.join(&name).display())), y.unwrap_or_else(|e| panic!("{}: {e}", b.join(&name).display())));
+        assert!(x == y, "{name} differs between {} and {}", a.display(), b.display());
+    }
+}

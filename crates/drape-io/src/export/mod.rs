@@ -7,11 +7,13 @@ mod glb;
 mod obj_frames;
 mod output_dir;
 mod ply;
+mod size;
 
 pub use glb::{GLB_FILE_NAME, GlbExporter, glb_json};
 pub use obj_frames::ObjExporter;
 pub use output_dir::OutputDir;
 pub use ply::PlyExporter;
+pub use size::{MeshCounts, checkpoint_bytes, output_bytes};
 
 use crate::error::ExportError;
 use drape::Model;
@@ -99,14 +101,26 @@ pub trait Exporter {
     fn frame(&mut self, out: &mut OutputDir, index: usize, time: f64, positions: &[Vec3]) -> Result<(), ExportError>;
     /// Called once after the last frame.
     fn finish(&mut self, out: &mut OutputDir) -> Result<(), ExportError>;
+    /// The frames kept in memory until [`Exporter::finish`] (the GLB's), for
+    /// checkpoints; empty for formats that write each frame at once.
+    fn kept_frames(&self) -> &[Vec<Vec3>] {
+        &[]
+    }
 }
 
 /// The exporter of a format; `fps` [1/s] sets the GLB animation's timing.
 pub fn exporter(format: Format, layout: Layout, fps: f32) -> Box<dyn Exporter> {
+    resumed_exporter(format, layout, fps, Vec::new())
+}
+
+/// The exporter of a resumed run: `kept_frames` are the frames a
+/// checkpoint saved from [`Exporter::kept_frames`] (empty for OBJ and PLY,
+/// whose earlier frames are already on disk).
+pub fn resumed_exporter(format: Format, layout: Layout, fps: f32, kept_frames: Vec<Vec<Vec3>>) -> Box<dyn Exporter> {
     match format {
         Format::Obj => Box::new(ObjExporter::new(layout)),
         Format::Ply => Box::new(PlyExporter::new(layout)),
-        Format::Glb => Box::new(GlbExporter::new(layout, fps)),
+        Format::Glb => Box::new(GlbExporter::resumed(layout, fps, kept_frames)),
     }
 }
 

@@ -76,6 +76,36 @@ impl OutputDir {
         Ok(target)
     }
 
+    /// Removes the temporary files (`.NAME.PID.tmp`) that a drape process
+    /// killed mid-write left behind; those of processes still running are
+    /// kept. Returns how many were removed. Only where `/proc` tells which
+    /// processes run (Linux); elsewhere nothing is removed.
+    pub fn remove_stale_temporaries(&self) -> usize {
+        if !Path::new("/proc/self").exists() {
+            return 0;
+        }
+        let Ok(entries) = fs::read_dir(&self.dir) else { return 0 };
+        let mut removed = 0;
+        for e in entries.flatten() {
+            let name = e.file_name().to_string_lossy().into_owned();
+            let Some(pid) = temporary_pid(&name) else { continue };
+            if !Path::new(&format!("/proc/{pid}")).exists() && fs::remove_file(e.path()).is_ok() {
+                removed += 1;
+            }
+        }
+        removed
+    }
+
+    /// Removes `name` from the folder if it is there (a file an earlier run
+    /// left, which this run must not be mistaken for).
+    pub fn remove_earlier(&self, name: &str) -> Result<(), ExportError> {
+        let path = self.dir.join(name);
+        match fs::remove_file(&path) {
+            Err(e) if e.kind() != io::ErrorKind::NotFound => Err(ExportError::io(&path, "cannot remove", e)),
+            _ => Ok(()),
+        }
+    }
+
     /// Removes every file this run wrote, then the folders it created if they
     /// are empty. Returns how many files were removed.
     pub fn abort(&mut self) -> usize {
@@ -93,9 +123,38 @@ impl OutputDir {
     }
 }
 
+/// The process id in the name of one of [`OutputDir::write`]'s temporary files.
+fn temporary_pid(name: &str) -> Option<u32> {
+    let stem = name.strip_prefix('.')?.strip_suffix(".tmp")?;
+    stem.rsplit_once('.')?.1.parse().ok()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn temporaries_of_dead_processes_are_removed_and_others_kept() {
+        assert_eq!(temporary_pid(".frame_0003.obj.4242.tmp"), Some(4242));
+        assert_eq!(temporary_pid("frame_0003.obj"), None);
+        assert_eq!(temporary_pid(".hidden.tmp"), None);
+        let dir = scratch("stale");
+        let out = OutputDir::prepare(&dir).unwrap();
+        // A pid above the kernel's maximum (2^22) is never running.
+        let dead = dir.join(".frame_0001.obj.99999999.tmp");
+        let alive = dir.join(format!(".frame_0002.obj.{}.tmp", std::process::id()));
+        for f in [&dead, &alive, &dir.join("frame_0000.obj")] {
+            fs::write(f, b"x").unwrap();
+        }
+        if Path::new("/proc/self").exists() {
+            assert_eq!(out.remove_stale_temporaries(), 1);
+            assert!(!dead.exists() && alive.exists());
+        }
+        out.remove_earlier("frame_0000.obj").unwrap();
+        out.remove_earlier("frame_0000.obj").unwrap();
+        assert!(!dir.join("frame_0000.obj").exists());
+        fs::remove_dir_all(&dir).unwrap();
+    }
 
     fn scratch(name: &str) -> PathBuf {
         let d = std::env::temp_dir().join(format!("drape-io-test-{}-{name}", std::process::id()));

@@ -10,6 +10,16 @@ use std::sync::Arc;
 
 pub fn collider(c: &ColliderSection, i: usize, files: &dyn SceneFiles) -> Result<Collider, Failure> {
     let p = format!("collider[{i}]");
+    let lengths: [(&str, Vec<f32>); 5] = [
+        ("radius", c.radius.into_iter().collect()),
+        ("half_height", c.half_height.into_iter().collect()),
+        ("half_extents", c.half_extents.map(Vec::from).unwrap_or_default()),
+        ("thickness", c.thickness.into_iter().collect()),
+        ("pose.translation", c.pose.as_ref().and_then(|s| s.translation).map(Vec::from).unwrap_or_default()),
+    ];
+    for (key, values) in &lengths {
+        super::cloth::within_range(format!("{p}.{key}"), values)?;
+    }
     let shape = shape(c, &p, files)?;
     let motion = motion(c, &p)?;
     let response = match (c.response.unwrap_or_default(), c.mu) {

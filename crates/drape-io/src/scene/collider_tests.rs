@@ -99,6 +99,10 @@ fn collider_errors_name_the_key() {
     assert!(e.starts_with("s.toml:5:13: collider[0].thickness: expected a non-negative thickness"), "{e}");
     let e = error("[[collider]]\nshape = \"plane\"\nvelocity = [1, 0, 0]\nkeyframes = [{ time = 0 }]\n");
     assert!(e.starts_with("s.toml:5:12: collider[0].velocity: `velocity` cannot be combined with `keyframes`"), "{e}");
+    let e = error("[[collider]]\nshape = \"sphere\"\nradius = 1e20\n");
+    assert!(e.starts_with("s.toml:5:10: collider[0].radius: expected at most 1e5 m in magnitude"), "{e}");
+    let e = error("[[collider]]\nshape = \"plane\"\npose = { translation = [0, 1e9, 0] }\n");
+    assert!(e.starts_with("s.toml:5:24: collider[0].pose.translation: expected at most 1e5 m"), "{e}");
     let e = error("[[collider]]\nshape = \"plane\"\nkeyframes = [{ time = 1 }, { time = 0.5 }]\n");
     assert!(e.starts_with("s.toml:5:37: collider[0].keyframes[1].time: expected a time later than"), "{e}");
 }

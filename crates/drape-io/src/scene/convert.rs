@@ -6,11 +6,7 @@
 use super::SceneFiles;
 use super::schema::*;
 use crate::error::MeshError;
-use crate::mesh::parse_obj;
-use drape::{
-    ClothSpec, Corner, Damping, ForceParams, GridSpec, Integrator, Keyframe, MassSpec, ModelBuilder, PinMotion, PinSelector,
-    PinSpec, SolverSettings, Stiffness, StiffnessSet,
-};
+use drape::{ForceParams, Integrator, ModelBuilder, SolverSettings};
 use glam::{Quat, Vec3};
 
 /// Why a scene file could not be converted.
@@ -54,10 +50,35 @@ impl Timing {
     }
 }
 
+/// How big a scene's model is, known before it is built.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct SceneSize {
+    pub vertices: u64,
+    pub triangles: u64,
+    /// Springs (exact for grids, an estimate of 3 per triangle for meshes).
+    pub springs: u64,
+    pub cloths: u64,
+}
+
+impl SceneSize {
+    fn add(self, o: SceneSize) -> SceneSize {
+        SceneSize {
+            vertices: self.vertices.saturating_add(o.vertices),
+            triangles: self.triangles.saturating_add(o.triangles),
+            springs: self.springs.saturating_add(o.springs),
+            cloths: self.cloths + o.cloths,
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
 pub struct Converted {
     pub builder: ModelBuilder,
     pub solver: SolverSettings,
     pub timing: Timing,
+    pub size: SceneSize,
+    /// What the mesh repair changed, one line each.
+    pub warnings: Vec<String>,
 }
 
 pub(super) fn v3(v: Option<V3>, default: Vec3) -> Vec3 {
@@ -75,14 +96,18 @@ pub(super) fn rotation_degrees(v: Option<V3>) -> Quat {
 pub fn convert(file: &SceneFile, files: &dyn SceneFiles) -> Result<Converted, Failure> {
     let (solver, timing) = simulation(&file.simulation)?;
     let mut builder = ModelBuilder::new().forces(forces(&file.forces));
+    let (mut size, mut warnings) = (SceneSize::default(), Vec::new());
     for (i, c) in file.cloth.iter().enumerate() {
-        builder = builder.cloth(cloth(c, i, files)?);
+        let cloth = super::cloth::cloth(c, i, files)?;
+        size = size.add(cloth.size);
+        warnings.extend(cloth.warnings);
+        builder = builder.cloth(cloth.spec);
     }
     for (i, c) in file.collider.iter().enumerate() {
         builder = builder.collider(super::collider::collider(c, i, files)?);
     }
     builder = builder.self_collision(super::self_collision::settings(file.self_collision.as_ref())?);
-    Ok(Converted { builder, solver, timing })
+    Ok(Converted { builder, solver, timing, size, warnings })
 }
 
 fn simulation(s: &SimulationSection) -> Result<(SolverSettings, Timing), Failure> {
@@ -116,6 +141,11 @@ fn simulation(s: &SimulationSection) -> Result<(SolverSettings, Timing), Failure
         }
         t.substeps = n;
     }
+    let dt = t.dt();
+    if !(dt.is_finite() && dt > 0.0) {
+        let path = if s.substeps.is_some() { "simulation.substeps" } else { "simulation.fps" };
+        return Err(field(path, format!("expected fps and substeps that give a positive, finite time step 1/(fps × substeps), got {dt} s")));
+    }
     if let Some(n) = s.frames {
         if n == 0 {
             return Err(field("simulation.frames", "expected at least 1 frame, got 0"));
@@ -134,101 +164,4 @@ fn forces(f: &ForcesSection) -> ForceParams {
         aero_coefficient: f.aero.unwrap_or(d.aero_coefficient),
         air_density: f.air_density.unwrap_or(d.air_density),
     }
-}
-
-fn grid(g: &GridSection) -> GridSpec {
-    let d = GridSpec::new(g.width, g.height, g.nx, g.ny);
-    let (u, v) = (v3(g.u, d.u), v3(g.v, d.v));
-    // Default placement: centred on the world origin, as the core's axes make it.
-    let origin = match (u.try_normalize(), (v - u.normalize_or_zero() * u.normalize_or_zero().dot(v)).try_normalize()) {
-        (Some(un), Some(vn)) => -0.5 * g.width * un - 0.5 * g.height * vn,
-        _ => Vec3::ZERO,
-    };
-    GridSpec { origin: v3(g.origin, origin), u, v, ..d }
-}
-
-fn cloth(c: &ClothSection, i: usize, files: &dyn SceneFiles) -> Result<ClothSpec, Failure> {
-    let p = format!("cloth[{i}]");
-    let mut spec = match (&c.grid, &c.mesh) {
-        (Some(g), None) => ClothSpec::grid(grid(g)),
-        (None, Some(m)) => {
-            let (label, text) = files
-                .read(m)
-                .map_err(|e| field(format!("{p}.mesh"), format!("cannot read the mesh file `{m}`: {e}")))?;
-            let mesh = parse_obj(&label, &text).map_err(|error| Failure::Mesh { path: format!("{p}.mesh"), error })?;
-            ClothSpec::mesh(mesh.positions, mesh.triangles)
-        }
-        (Some(_), Some(_)) => return Err(field(format!("{p}.mesh"), "expected either `grid` or `mesh`, not both")),
-        (None, None) => return Err(field(p, "expected a `grid = {...}` or a `mesh = \"file.obj\"` for the cloth's rest shape")),
-    };
-    spec.name = c.name.clone().unwrap_or_else(|| if i == 0 { "cloth".into() } else { format!("cloth{i}") });
-    spec.mass = match (c.mass, c.density) {
-        (Some(_), Some(_)) => return Err(field(format!("{p}.density"), "expected either `mass` (kg) or `density` (kg/m²), not both")),
-        (Some(kg), None) => MassSpec::Total(kg),
-        (None, Some(d)) => MassSpec::AreaDensity(d),
-        (None, None) => MassSpec::default(),
-    };
-    if let Some(s) = &c.stiffness {
-        let d = StiffnessSet::default();
-        let value = |x: Option<f32>, default: Stiffness| {
-            let default = match default {
-                Stiffness::Modulus(k) | Stiffness::PerSpring(k) => k,
-            };
-            let k = x.unwrap_or(default);
-            match s.model {
-                StiffnessModel::Modulus => Stiffness::Modulus(k),
-                StiffnessModel::PerSpring => Stiffness::PerSpring(k),
-            }
-        };
-        spec.stiffness = StiffnessSet { structural: value(s.structural, d.structural), shear: value(s.shear, d.shear), bend: value(s.bend, d.bend) };
-    }
-    if let Some(s) = &c.damping {
-        let d = Damping::default();
-        spec.damping = Damping { structural: s.structural.unwrap_or(d.structural), shear: s.shear.unwrap_or(d.shear), bend: s.bend.unwrap_or(d.bend) };
-    }
-    spec.initial_velocity = v3(c.velocity, Vec3::ZERO);
-    spec.pins = c.pin.iter().enumerate().map(|(k, pin)| pin_spec(pin, &format!("{p}.pin[{k}]"))).collect::<Result<_, _>>()?;
-    Ok(spec)
-}
-
-fn pin_spec(pin: &PinSection, p: &str) -> Result<PinSpec, Failure> {
-    let given = [pin.vertices.is_some(), pin.grid.is_some(), pin.corners.is_some(), pin.box_.is_some()];
-    if given.iter().filter(|&&g| g).count() != 1 {
-        return Err(field(p, "expected exactly one of `vertices`, `grid`, `corners` or `box` to select the pinned vertices"));
-    }
-    let selector = if let Some(v) = &pin.vertices {
-        PinSelector::Vertices(v.clone())
-    } else if let Some(g) = &pin.grid {
-        PinSelector::GridCoords(g.clone())
-    } else if let Some(names) = &pin.corners {
-        let corners = names
-            .iter()
-            .enumerate()
-            .map(|(k, n)| Corner::parse(n).ok_or_else(|| field(format!("{p}.corners[{k}]"), format!("expected one of {}, got `{n}`", Corner::NAMES))))
-            .collect::<Result<_, _>>()?;
-        PinSelector::Corners(corners)
-    } else {
-        let b = pin.box_.as_ref().expect("exactly one selector is given");
-        PinSelector::Box { min: Vec3::from(b.min), max: Vec3::from(b.max) }
-    };
-    let motion = match &pin.keyframes {
-        None => {
-            if pin.pivot.is_some() {
-                return Err(field(format!("{p}.pivot"), "a pivot only applies to a pin with `keyframes`; add keyframes or remove it"));
-            }
-            PinMotion::Fixed
-        }
-        Some(keys) => PinMotion::Keyframes {
-            keyframes: keys
-                .iter()
-                .map(|k| Keyframe {
-                    time: k.time,
-                    translation: v3(k.translation, Vec3::ZERO),
-                    rotation: rotation_degrees(k.rotation),
-                })
-                .collect(),
-            pivot: pin.pivot.map(Vec3::from),
-        },
-    };
-    Ok(PinSpec { selector, motion })
 }

@@ -1,6 +1,7 @@
 //! Where the files a scene names (meshes) come from: the scene's folder, or
 //! the files embedded with a built-in scene.
 
+use std::cell::RefCell;
 use std::io;
 use std::path::PathBuf;
 
@@ -25,7 +26,7 @@ impl DirFiles {
 impl SceneFiles for DirFiles {
     fn read(&self, path: &str) -> io::Result<(String, String)> {
         let full = self.base.join(path);
-        let text = std::fs::read_to_string(&full)?;
+        let text = crate::text::read_text(&full)?;
         Ok((full.display().to_string(), text))
     }
 }
@@ -42,5 +43,47 @@ impl SceneFiles for EmbeddedFiles {
             .find(|(p, _)| *p == path)
             .map(|(p, t)| (format!("{p} (built in)"), t.to_string()))
             .ok_or_else(|| io::Error::new(io::ErrorKind::NotFound, "no such file among the built-in scene's files"))
+    }
+}
+
+/// Files held in memory with owned text (those a checkpoint stored):
+/// (path as written in the scene, text); `origin` says where they came from
+/// in the labels of messages.
+pub struct StoredFiles {
+    pub files: Vec<(String, String)>,
+    pub origin: String,
+}
+
+impl SceneFiles for StoredFiles {
+    fn read(&self, path: &str) -> io::Result<(String, String)> {
+        self.files
+            .iter()
+            .find(|(p, _)| p == path)
+            .map(|(p, t)| (format!("{p} ({})", self.origin), t.clone()))
+            .ok_or_else(|| io::Error::new(io::ErrorKind::NotFound, format!("no such file among those {}", self.origin)))
+    }
+}
+
+/// Reads through another [`SceneFiles`] and keeps a copy of every file read
+/// (once per path, in the order first read).
+pub(crate) struct Recording<'a> {
+    inner: &'a dyn SceneFiles,
+    pub read: RefCell<Vec<(String, String)>>,
+}
+
+impl<'a> Recording<'a> {
+    pub fn new(inner: &'a dyn SceneFiles) -> Self {
+        Recording { inner, read: RefCell::new(Vec::new()) }
+    }
+}
+
+impl SceneFiles for Recording<'_> {
+    fn read(&self, path: &str) -> io::Result<(String, String)> {
+        let (label, text) = self.inner.read(path)?;
+        let mut read = self.read.borrow_mut();
+        if !read.iter().any(|(p, _)| p == path) {
+            read.push((path.to_string(), text.clone()));
+        }
+        Ok((label, text))
     }
 }

@@ -5,8 +5,11 @@ use drape::{PinMotion, Stiffness};
 use glam::{Quat, Vec3};
 
 const QUAD: &str = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+/// The quad split along its diagonal into two triangles with their own
+/// vertices (5 = 1, 6 = 3), plus a stray vertex 7 and a zero-area face.
+const SEAM: &str = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 0 0\nv 1 1 0\nv 0 1 0\nv 7 7 7\nf 1 2 3\nf 4 5 6\nf 1 2 2\n";
 const FILES: EmbeddedFiles = EmbeddedFiles {
-    files: &[("quad.obj", QUAD), ("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n"), ("empty.obj", "v 0 0 0\n")],
+    files: &[("quad.obj", QUAD), ("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n"), ("empty.obj", "v 0 0 0\n"), ("seam.obj", SEAM)],
 };
 
 fn load(text: &str) -> Result<Scene, SceneError> {
@@ -156,4 +159,53 @@ fn mesh_errors_name_the_mesh_file_and_the_scene_key() {
 fn descriptions_are_read_without_validation() {
     assert_eq!(scene_description("description = \"hi\"\n[x]\ny = 1\n").as_deref(), Some("hi"));
     assert_eq!(scene_description("[x]\n"), None);
+}
+
+#[test]
+fn cloth_meshes_are_repaired_with_warnings_and_pins_follow_the_repair() {
+    let s = load("[[cloth]]\nmesh = \"seam.obj\"\n[[cloth.pin]]\nvertices = [3, 5]\n").unwrap();
+    assert_eq!(s.model.vertex_count(), 4, "duplicates merged, the stray vertex dropped");
+    assert_eq!(s.model.triangles, vec![[0, 1, 2], [0, 2, 3]]);
+    // File vertex 3 is a copy of vertex 0, file vertex 5 is the repaired mesh's vertex 3.
+    assert_eq!(s.model.pins[0].vertices, vec![0, 3]);
+    assert_eq!(s.warnings.len(), 3, "{:?}", s.warnings);
+    assert_eq!(s.warnings[0], "seam.obj (built in):4: merged 2 vertices into an earlier vertex at exactly the same place (first: vertex 4 = vertex 1) (the mesh of cloth[0].mesh)");
+    assert!(s.warnings[1].starts_with("seam.obj (built in):10: dropped 1 triangles of zero area"), "{}", s.warnings[1]);
+    assert!(s.warnings[2].starts_with("seam.obj (built in):7: dropped 1 vertices that no triangle"), "{}", s.warnings[2]);
+    let e = error("[[cloth]]\nmesh = \"seam.obj\"\n[[cloth.pin]]\nvertices = [6]\n");
+    assert_eq!(e, "s.toml:4:12: cloth[0].pin[0].vertices: vertex 6 was dropped by the mesh repair (no triangle with an area uses it); pin another vertex");
+    let e = error("[[cloth]]\nmesh = \"seam.obj\"\n[[cloth.pin]]\nvertices = [7]\n");
+    assert_eq!(e, "s.toml:4:12: cloth[0].pin[0].vertices: vertex index 7 is out of range: the mesh file has 7 vertices (0..6)");
+    assert!(load(GRID).unwrap().warnings.is_empty());
+}
+
+#[test]
+fn the_scene_source_is_kept_and_loads_the_same_model_again() {
+    let text = "[[cloth]]\nmesh = \"seam.obj\"\n[[cloth]]\nmesh = \"quad.obj\"\n[[cloth]]\nmesh = \"quad.obj\"\n";
+    let s = load(text).unwrap();
+    assert_eq!((s.source.name.as_str(), s.source.label.as_str(), s.source.text.as_str()), ("s", "s.toml", text));
+    assert_eq!(s.source.files, vec![("seam.obj".to_string(), SEAM.to_string()), ("quad.obj".to_string(), QUAD.to_string())]);
+    let again = s.source.plan("stored").unwrap().build().unwrap();
+    assert_eq!((again.model.rest_positions, again.model.triangles), (s.model.rest_positions, s.model.triangles));
+}
+
+#[test]
+fn the_plan_knows_the_size_before_building() {
+    let p = plan_scene("s", "s.toml", "[[cloth]]\ngrid = { width = 1.0, height = 1.0, nx = 7000, ny = 7000 }\n[[cloth]]\nmesh = \"quad.obj\"\n", &FILES).unwrap();
+    assert_eq!(p.size.vertices, 7000 * 7000 + 4);
+    assert_eq!(p.size.triangles, 2 * 6999 * 6999 + 2);
+    let g = plan_scene("s", "s.toml", "[[cloth]]\ngrid = { width = 1.0, height = 1.0, nx = 5, ny = 3 }\n", &FILES).unwrap();
+    let built = g.clone().build().unwrap();
+    assert_eq!(g.size.springs, built.model.springs.len() as u64, "exact for grids");
+}
+
+#[test]
+fn time_steps_and_lengths_out_of_range_are_refused() {
+    assert_eq!(error("[simulation]\nfps = 1e-39\n"), "s.toml:2:7: simulation.fps: expected fps and substeps that give a positive, finite time step 1/(fps × substeps), got inf s");
+    let e = error("[simulation]\nfps = 3e38\nsubsteps = 4000000000\n");
+    assert!(e.starts_with("s.toml:3:12: simulation.substeps: expected fps and substeps that give a positive, finite time step"), "{e}");
+    let e = error("[[cloth]]\ngrid = { width = 1e30, height = 1.0, nx = 4, ny = 4 }\n");
+    assert_eq!(e, "s.toml:2:18: cloth[0].grid.width: expected at most 1e5 m in magnitude (drape works in metres), got 1e30");
+    let e = error("[[cloth]]\ngrid = { width = 1, height = 1.0, nx = 4, ny = 4, origin = [0, -2e5, 0] }\n");
+    assert!(e.starts_with("s.toml:2:60: cloth[0].grid.origin: expected at most 1e5 m"), "{e}");
 }

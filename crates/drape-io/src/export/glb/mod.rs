@@ -33,7 +33,12 @@ pub struct GlbExporter {
 
 impl GlbExporter {
     pub fn new(layout: Layout, fps: f32) -> Self {
-        GlbExporter { layout, fps, frames: Vec::new() }
+        Self::resumed(layout, fps, Vec::new())
+    }
+
+    /// Goes on from `frames` 0..k, saved by a checkpoint.
+    pub fn resumed(layout: Layout, fps: f32, frames: Vec<Vec<Vec3>>) -> Self {
+        GlbExporter { layout, fps, frames }
     }
 
     /// The GLB bytes of the frames collected so far.
@@ -149,6 +154,10 @@ impl Exporter for GlbExporter {
         let bytes = self.to_bytes()?;
         out.write(GLB_FILE_NAME, |w| w.write_all(&bytes))?;
         Ok(())
+    }
+
+    fn kept_frames(&self) -> &[Vec<Vec3>] {
+        &self.frames
     }
 }
 

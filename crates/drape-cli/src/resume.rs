@@ -1,0 +1,93 @@
+//! `drape resume DIR`: continues the run whose checkpoint is in DIR, to its
+//! last frame or to `--frames N`. The checkpoint holds the scene text and the
+//! files it read, so nothing else is needed; the model rebuilt from them must
+//! have the fingerprint the checkpoint recorded.
+
+use crate::interrupt::Interrupt;
+use crate::session::{NoObserver, Session};
+use crate::{Failure, budget, run};
+use anyhow::{Context, anyhow};
+use clap::Args;
+use drape_io::OutputDir;
+use drape_io::checkpoint::{CHECKPOINT_FILE_NAME, Checkpoint, RunSettings, fingerprint};
+use drape_io::export::{Format, Layout, frame_file_name, resumed_exporter};
+use std::path::PathBuf;
+use std::time::Instant;
+
+#[derive(Args)]
+pub struct ResumeArgs {
+    /// The output folder of the run to continue; it holds checkpoint.drape.
+    pub dir: PathBuf,
+    /// Go on to frame N instead of the run's last frame: extends a finished
+    /// run that kept its checkpoint (`--checkpoint-every`).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub frames: Option<u32>,
+    /// Worker threads of the solver (default: one per CPU core); the
+    /// results are the same bits whatever the number.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub threads: Option<u32>,
+    /// Print nothing but errors.
+    #[arg(long, short)]
+    pub quiet: bool,
+    /// Skip the disk and memory guard rails (see `drape run --force`).
+    #[arg(long)]
+    pub force: bool,
+}
+
+pub fn resume(args: ResumeArgs) -> Result<(), Failure> {
+    let path = args.dir.join(CHECKPOINT_FILE_NAME);
+    let label = path.display().to_string();
+    let bytes = std::fs::read(&path).map_err(|e| match e.kind() {
+        std::io::ErrorKind::NotFound => anyhow!("{label}: no checkpoint to resume from (a run writes one with --checkpoint-every N, or when it is interrupted)"),
+        _ => anyhow!("{label}: cannot read the checkpoint: {e}"),
+    });
+    let ckpt = Checkpoint::read(&bytes.map_err(Failure::Input)?).map_err(|e| Failure::Input(anyhow!("{label}: {e}")))?;
+    let frames = args.frames.unwrap_or(ckpt.run.frames);
+    if frames <= ckpt.frame {
+        return Err(Failure::Input(match args.frames {
+            Some(n) => anyhow!("--frames {n}: the checkpoint in {} is at frame {} already; ask for more frames", args.dir.display(), ckpt.frame),
+            None => anyhow!("{label}: the run is complete (frame {} of {}); pass --frames N to extend it", ckpt.frame, ckpt.run.frames),
+        }));
+    }
+    let format = ckpt.run.format;
+    let plan = ckpt.source.plan(&format!("stored in {label}")).map_err(Failure::input)?;
+    let source_bytes = ckpt.source.text.len() + ckpt.source.files.iter().map(|f| f.1.len()).sum::<usize>();
+    let estimate = budget::estimate(plan.size, format, frames, true, source_bytes as u64);
+    budget::check(estimate, frames, format, &args.dir, args.force).map_err(Failure::Input)?;
+    let mut scene = plan.build().map_err(Failure::input)?;
+    scene.timing.frames = frames;
+    let built = fingerprint(&scene);
+    if built != ckpt.model_fingerprint || ckpt.state.positions.len() != scene.model.vertex_count() {
+        return Err(Failure::Input(anyhow!(
+            "{label}: this drape ({}) builds another model from the stored scene than drape {} did when it wrote the checkpoint (fingerprint {built:016x}, expected {:016x}); resume with that version",
+            env!("CARGO_PKG_VERSION"),
+            ckpt.drape_version,
+            ckpt.model_fingerprint
+        )));
+    }
+    let kept = if format == Format::Glb { ckpt.frame as usize + 1 } else { 0 };
+    if ckpt.kept_frames.len() != kept || ckpt.kept_frames.iter().any(|f| f.len() != scene.model.vertex_count()) {
+        return Err(Failure::Input(anyhow!("{label}: invalid: it keeps {} frames for {} output at frame {}", ckpt.kept_frames.len(), format.name(), ckpt.frame)));
+    }
+    if let Some(n) = args.threads {
+        rayon::ThreadPoolBuilder::new().num_threads(n as usize).build_global().context("cannot start the worker threads").map_err(Failure::Input)?;
+    }
+    let interrupt = Interrupt::install().context("cannot install the Ctrl-C handler").map_err(Failure::Run)?;
+    let mut out = OutputDir::prepare(&args.dir).map_err(Failure::input)?;
+    out.remove_stale_temporaries();
+    if !args.quiet {
+        let missing = match format {
+            Format::Glb => 0,
+            f => (0..=ckpt.frame as usize).filter(|&k| !args.dir.join(frame_file_name(k, f.name())).exists()).count(),
+        };
+        if missing > 0 {
+            eprintln!("warning: {}: {missing} of the frames 0..={} written before the checkpoint are missing", args.dir.display(), ckpt.frame);
+        }
+    }
+    let run = RunSettings { frames, ..ckpt.run };
+    let start = Instant::now();
+    let exporter = resumed_exporter(format, Layout::of(&scene.model), scene.timing.fps, ckpt.kept_frames);
+    let mut session = Session { scene: &scene, run, out: &mut out, quiet: args.quiet, interrupt: &interrupt, observer: &mut NoObserver };
+    let outcome = session.simulate(ckpt.state, ckpt.frame, exporter);
+    run::finish(outcome, &scene, run, &mut out, args.quiet, start, ckpt.frame)
+}

@@ -1,0 +1,109 @@
+//! The frame loop that `drape run` and `drape resume` share: simulate a
+//! frame, export it, write a checkpoint every N frames, and stop cleanly
+//! after the frame in progress when SIGINT or SIGTERM arrives.
+
+use crate::interrupt::Interrupt;
+use crate::progress::{FrameStatus, Progress};
+use crate::report::RunStats;
+use anyhow::anyhow;
+use drape::{Model, Solver, State};
+use drape_io::checkpoint::{CHECKPOINT_FILE_NAME, CheckpointView, RunSettings, fingerprint};
+use drape_io::{Exporter, OutputDir, Scene};
+
+/// Something that sees every frame of a run besides the exporter (the
+/// `--render` film).
+pub trait FrameObserver {
+    /// The state after each frame written, frame 0 included.
+    fn frame(&mut self, state: &State);
+    /// After the last frame of a finished run.
+    fn finish(&mut self, model: &Model) -> anyhow::Result<()>;
+}
+
+/// Sees nothing.
+pub struct NoObserver;
+
+impl FrameObserver for NoObserver {
+    fn frame(&mut self, _: &State) {}
+    fn finish(&mut self, _: &Model) -> anyhow::Result<()> {
+        Ok(())
+    }
+}
+
+/// One run, new or resumed.
+pub struct Session<'a> {
+    pub scene: &'a Scene,
+    pub run: RunSettings,
+    pub out: &'a mut OutputDir,
+    pub quiet: bool,
+    pub interrupt: &'a Interrupt,
+    pub observer: &'a mut dyn FrameObserver,
+}
+
+/// How a session ended, when it did not fail.
+pub enum Outcome {
+    /// Every frame is written.
+    Finished(RunStats),
+    /// Stopped by a signal after `frame`, with a checkpoint there.
+    Interrupted { frame: u32 },
+}
+
+impl Session<'_> {
+    /// Goes on from `state`, which is at frame `at`: frame 0 (a new run,
+    /// whose frame 0 is exported first) or a checkpoint's frame.
+    pub fn simulate(&mut self, mut state: State, at: u32, mut exporter: Box<dyn Exporter>) -> anyhow::Result<Outcome> {
+        let (scene, run) = (self.scene, self.run);
+        let (model, t) = (&scene.model, scene.timing);
+        let model_fingerprint = fingerprint(scene);
+        let mut solver = Solver::new(model, scene.solver);
+        if at == 0 {
+            exporter.frame(self.out, 0, 0.0, &state.positions)?;
+            self.observer.frame(&state);
+        }
+        let progress = Progress::resumed(at as u64, run.frames as u64, self.quiet);
+        let mut stats = RunStats::new(model, &state, run.check_intersections);
+        let first_step = state.step;
+        let checkpoint = |out: &mut OutputDir, frame: u32, state: &State, exporter: &dyn Exporter| {
+            let view = CheckpointView {
+                drape_version: env!("CARGO_PKG_VERSION"),
+                source: &scene.source,
+                model_fingerprint,
+                run,
+                frame,
+                state,
+                kept_frames: exporter.kept_frames(),
+            };
+            out.write(CHECKPOINT_FILE_NAME, |w| view.write(w))
+        };
+        if self.interrupt.requested() && at < run.frames {
+            checkpoint(self.out, at, &state, exporter.as_ref())?;
+            return Ok(Outcome::Interrupted { frame: at });
+        }
+        for frame in at + 1..=run.frames {
+            let report = solver.frame(model, &mut state, t.frame_dt(), t.substeps).map_err(|e| {
+                progress.finish();
+                anyhow!(e)
+            })?;
+            let detail = stats.frame(frame as u64, model, &state, &report);
+            exporter.frame(self.out, frame as usize, state.time, &state.positions)?;
+            self.observer.frame(&state);
+            progress.frame(&FrameStatus { frame: frame as u64, time: state.time, steps: state.step - first_step, detail });
+            let every = run.checkpoint_every;
+            let due = every > 0 && (frame % every == 0 || frame == run.frames);
+            if due {
+                checkpoint(self.out, frame, &state, exporter.as_ref())?;
+            }
+            if self.interrupt.requested() && frame < run.frames {
+                progress.finish();
+                if !due {
+                    checkpoint(self.out, frame, &state, exporter.as_ref())?;
+                }
+                return Ok(Outcome::Interrupted { frame });
+            }
+        }
+        progress.finish();
+        exporter.finish(self.out)?;
+        self.observer.finish(model)?;
+        stats.finish(model, &state);
+        Ok(Outcome::Finished(stats))
+    }
+}

@@ -1,0 +1,95 @@
+use super::*;
+
+fn sample() -> Checkpoint {
+    let p = vec![Vec3::new(0.1, -2.0, 3.5), Vec3::new(f32::MIN_POSITIVE, 0.0, -0.0)];
+    Checkpoint {
+        drape_version: "0.1.0".into(),
+        source: SceneSource { name: "s".into(), label: "s.toml".into(), text: "[[cloth]]\nmesh = \"m.obj\"\n".into(), files: vec![("m.obj".into(), "v 0 0 0\n".into())] },
+        model_fingerprint: 0x0123_4567_89ab_cdef,
+        run: RunSettings { frames: 100, format: Format::Glb, checkpoint_every: 10, check_intersections: true },
+        frame: 50,
+        state: State { positions: p.clone(), velocities: vec![Vec3::X, Vec3::new(1e-30, 5.0, -7.0)], time: 50.0 / 30.0, step: 4000 },
+        kept_frames: vec![p.clone(), p],
+    }
+}
+
+fn bytes(c: &Checkpoint) -> Vec<u8> {
+    let mut b = Vec::new();
+    c.write(&mut b).unwrap();
+    b
+}
+
+#[test]
+fn a_checkpoint_reads_back_bit_for_bit() {
+    let c = sample();
+    let b = bytes(&c);
+    assert_eq!(&b[..8], MAGIC);
+    assert_eq!(u32::from_le_bytes(b[8..12].try_into().unwrap()), VERSION);
+    assert_eq!(u64::from_le_bytes(b[12..20].try_into().unwrap()) as usize, b.len() - 28, "header, payload, checksum");
+    let back = Checkpoint::read(&b).unwrap();
+    assert_eq!(back, c);
+    // -0.0 == 0.0 in `PartialEq`: compare bits too.
+    assert_eq!(back.state.positions[1].z.to_bits(), (-0.0f32).to_bits());
+}
+
+#[test]
+fn every_truncation_is_an_error() {
+    let b = bytes(&sample());
+    for n in 0..b.len() {
+        let e = Checkpoint::read(&b[..n]).unwrap_err();
+        assert!(matches!(e, CheckpointError::NotACheckpoint | CheckpointError::Truncated { .. }), "{n} bytes: {e}");
+    }
+    let mut longer = b.clone();
+    longer.push(0);
+    assert_eq!(Checkpoint::read(&longer).unwrap_err(), CheckpointError::Invalid("1 bytes follow the checksum".into()));
+}
+
+#[test]
+fn every_flipped_byte_is_an_error() {
+    let b = bytes(&sample());
+    for i in 0..b.len() {
+        let mut c = b.clone();
+        c[i] ^= 0x20;
+        assert!(Checkpoint::read(&c).is_err(), "byte {i} flipped");
+    }
+    let mut c = b.clone();
+    let last = c.len() - 9;
+    c[last] ^= 1;
+    assert_eq!(Checkpoint::read(&c).unwrap_err(), CheckpointError::Corrupt);
+}
+
+#[test]
+fn other_versions_and_other_files_are_named() {
+    let mut b = bytes(&sample());
+    b[8..12].copy_from_slice(&2u32.to_le_bytes());
+    let e = Checkpoint::read(&b).unwrap_err();
+    assert_eq!(e, CheckpointError::Version { found: 2 });
+    assert!(e.to_string().starts_with("checkpoint format version 2, but this drape ("), "{e}");
+    assert_eq!(Checkpoint::read(b"v 0 0 0\nf 1 2 3\n").unwrap_err(), CheckpointError::NotACheckpoint);
+}
+
+#[test]
+fn a_corrupt_count_is_refused_without_allocating_it() {
+    // A valid checksum over a payload whose vertex count claims 2^60 vertices.
+    let mut e = Encoder::new(Vec::new());
+    for s in ["0.1.0", "s", "s.toml", ""] {
+        e.str(s).unwrap();
+    }
+    e.u64(0).unwrap();
+    e.u64(0).unwrap();
+    e.bytes(&[100, 0, 0, 0, 0, 10, 0, 0, 0, 0, 0, 0, 0, 0]).unwrap();
+    e.f64(0.0).unwrap();
+    e.u64(0).unwrap();
+    e.u64(1 << 60).unwrap();
+    let (len, sum) = (e.len, e.hash.finish());
+    let mut b = MAGIC.to_vec();
+    b.extend_from_slice(&VERSION.to_le_bytes());
+    b.extend_from_slice(&len.to_le_bytes());
+    b.extend_from_slice(&e_bytes(e));
+    b.extend_from_slice(&sum.to_le_bytes());
+    assert_eq!(Checkpoint::read(&b).unwrap_err(), CheckpointError::Truncated { what: "the state" });
+}
+
+fn e_bytes(e: Encoder<Vec<u8>>) -> Vec<u8> {
+    e.into_inner()
+}
