@@ -1,10 +1,13 @@
 //! Property: the blow-up guard is the only way out of a bad state. With
 //! parameters from tame to absurd (stiffness up to 1e7 N/m, steps up to
-//! 1/30 s, explicit Euler), every accepted step leaves finite positions and
+//! 1/30 s, explicit Euler), with or without a collider (each response) and
+//! marbles (each response), every accepted step leaves finite positions and
 //! velocities, every accepted frame leaves no spring past the stretch limit,
 //! and a rejected one is reported as a blow-up.
 
 mod prop_support;
+use drape::collide::{Collider, Pose, Response, Shape};
+use drape::self_collision::{MarbleResponse, MarbleSettings};
 use drape::*;
 use prop_support::*;
 use proptest::prelude::*;
@@ -23,13 +26,27 @@ proptest! {
         gust in proptest::array::uniform3(-30f32..30.0),
         aero in 0f32..3.0,
         max_stretch in 1.2f32..12.0,
+        ball in proptest::option::of((0.05f32..0.5, 0u8..3)),
+        marbles in proptest::option::of(any::<bool>()),
     ) {
         let mut spec = cloth.spec(0.0);
         let k = 10f32.powf(log_k);
         spec.stiffness = StiffnessSet { structural: Stiffness::PerSpring(k), shear: Stiffness::PerSpring(k / 3.0), bend: Stiffness::PerSpring(k / 30.0) };
         spec.damping = Damping { structural: damping, shear: damping, bend: damping };
         let forces = ForceParams { wind: Vec3::from(gust), aero_coefficient: aero, ..ForceParams::default() };
-        let model = ModelBuilder::new().cloth(spec).forces(forces).build().unwrap();
+        let mut b = ModelBuilder::new().cloth(spec).forces(forces);
+        if let Some((radius, r)) = ball {
+            let response = [Response::Stick, Response::Slide, Response::Friction(0.5)][r as usize];
+            b = b.collider(Collider::fixed("ball", Shape::Sphere { radius }, Pose::at(Vec3::new(0.0, -radius, 0.0)), response, "collider[0]").unwrap());
+        }
+        if let Some(back_up) = marbles {
+            let response = if back_up { MarbleResponse::default() } else { MarbleResponse::Separate { iterations: 4 } };
+            // A quarter of the shorter cell side: apart at rest on any grid or jittered mesh.
+            let cell = cloth.size / (cloth.nx.max(cloth.ny) - 1) as f32;
+            let radius = drape::self_collision::MarbleRadius::Absolute(0.25 * cell);
+            b = b.self_collision(Some(MarbleSettings::default().with_response(response).with_radius(radius)));
+        }
+        let model = b.build().unwrap();
         let mut state = State::new(&model);
         kick(&mut state, &kicks);
         let settings = SolverSettings { integrator, max_stretch, ..SolverSettings::default() };
