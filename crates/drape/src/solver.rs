@@ -129,8 +129,9 @@ impl Solver {
         if !stretch {
             return Ok(());
         }
-        let (ratio, s) = model.springs.max_stretch(&state.positions);
-        if ratio > self.settings.max_stretch {
+        if let Some(s) = model.springs.first_overstretched(&state.positions, self.settings.max_stretch) {
+            let sp = &model.springs;
+            let ratio = (state.positions[sp.a[s] as usize] - state.positions[sp.b[s] as usize]).length() / sp.rest[s];
             return Err(fail(
                 model.springs.a[s] as usize,
                 format!("a {} spring stretched to {ratio:.1}x its rest length (limit {}x)", model.springs.kind[s].name(), self.settings.max_stretch),

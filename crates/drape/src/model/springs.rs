@@ -45,6 +45,19 @@ impl Springs {
         self.damping.push(c);
         self.kind.push(kind);
     }
+    /// The first spring (in order) longer than `limit` × its rest length, or
+    /// whose length is not finite: a comparison of squared lengths, with no
+    /// square root or division per spring.
+    pub fn first_overstretched(&self, positions: &[Vec3], limit: f32) -> Option<usize> {
+        let l2 = limit * limit;
+        (0..self.len()).find(|&s| {
+            let d = positions[self.a[s] as usize] - positions[self.b[s] as usize];
+            let r = self.rest[s];
+            // `!(a <= b)` also catches NaN.
+            !(d.length_squared() <= l2 * r * r)
+        })
+    }
+
     /// Largest ratio current length / rest length, and the spring where it occurs.
     pub fn max_stretch(&self, positions: &[Vec3]) -> (f32, usize) {
         let mut best = (0.0f32, 0usize);
