@@ -11,7 +11,7 @@ use std::path::Path;
 /// triangles fails the check (exit code 1).
 pub fn check(path: &Path) -> Result<(), Failure> {
     let label = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| Failure::Input(anyhow!("{label}: cannot read the mesh file: {e}")))?;
+    let text = drape_io::text::read_text(path).map_err(|e| Failure::Input(anyhow!("{label}: cannot read the mesh file: {e}")))?;
     let (mesh, found) = parse_obj_for_check(&label, &text).map_err(Failure::input)?;
     let pairs = count_self_intersections(&mesh.positions, &mesh.triangles);
     let skipped = skipped_triangles(&mesh.positions, &mesh.triangles);
