@@ -226,7 +226,13 @@ impl Checkpoint {
             x => return Err(CheckpointError::Invalid(format!("unknown output format code {x}"))),
         };
         let checkpoint_every = d.u32("the run settings")?;
-        let check_intersections = d.u8("the run settings")? != 0;
+        // Exactly 0 or 1, so that what reads back writes back the same bytes
+        // (found by fuzzing: 255 read as true was written back as 1).
+        let check_intersections = match d.u8("the run settings")? {
+            0 => false,
+            1 => true,
+            x => return Err(CheckpointError::Invalid(format!("the self-intersection flag is {x}, not 0 or 1"))),
+        };
         let frame = d.u32("the frame index")?;
         let time = d.f64("the state")?;
         let step = d.u64("the state")?;

@@ -93,3 +93,26 @@ fn a_corrupt_count_is_refused_without_allocating_it() {
 fn e_bytes(e: Encoder<Vec<u8>>) -> Vec<u8> {
     e.into_inner()
 }
+
+/// Found by the `checkpoint_read` fuzz target (artifact
+/// `crash-1619d0716cc92d0624f16c03d1822b78b2675402`): a flag byte of 255 was
+/// read as `true` and written back as 1, so the file did not survive a
+/// read-write round trip. Flags are 0 or 1, anything else is invalid.
+#[test]
+fn fuzz_checkpoint_read_flag_byte_other_than_0_or_1_is_invalid() {
+    let c = sample();
+    let b = bytes(&c);
+    // The flag is the byte before the 4-byte frame index that precedes time, step and count.
+    let n = c.state.positions.len();
+    let tail = 4 + 8 + 8 + 8 + 24 * n + 8 + 12 * n * c.kept_frames.len() + 8;
+    let at = b.len() - tail - 1;
+    assert_eq!(b[at], 1, "the flag of the sample is set");
+    let mut payload = b[20..b.len() - 8].to_vec();
+    payload[at - 20] = 255;
+    let mut framed = b[..20].to_vec();
+    framed.extend_from_slice(&payload);
+    let mut h = Fnv::new();
+    h.write(&payload);
+    framed.extend_from_slice(&h.finish().to_le_bytes());
+    assert_eq!(Checkpoint::read(&framed).unwrap_err(), CheckpointError::Invalid("the self-intersection flag is 255, not 0 or 1".into()));
+}

@@ -63,7 +63,10 @@ impl SceneSource {
     /// where they are kept, for messages.
     pub fn plan(&self, origin: &str) -> Result<ScenePlan, SceneError> {
         let files = StoredFiles { files: self.files.clone(), origin: origin.to_string() };
-        plan_scene(&self.name, &format!("{} ({origin})", self.label), &self.text, &files)
+        let mut plan = plan_scene(&self.name, &format!("{} ({origin})", self.label), &self.text, &files)?;
+        // The origin is for this load's messages; the source stays as it was.
+        plan.source.label = self.label.clone();
+        Ok(plan)
     }
 }
 

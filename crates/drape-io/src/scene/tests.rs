@@ -186,6 +186,7 @@ fn the_scene_source_is_kept_and_loads_the_same_model_again() {
     assert_eq!((s.source.name.as_str(), s.source.label.as_str(), s.source.text.as_str()), ("s", "s.toml", text));
     assert_eq!(s.source.files, vec![("seam.obj".to_string(), SEAM.to_string()), ("quad.obj".to_string(), QUAD.to_string())]);
     let again = s.source.plan("stored").unwrap().build().unwrap();
+    assert_eq!(again.source, s.source, "loading from a stored source keeps it as it was");
     assert_eq!((again.model.rest_positions, again.model.triangles), (s.model.rest_positions, s.model.triangles));
 }
 
