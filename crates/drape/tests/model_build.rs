@@ -71,9 +71,9 @@ fn hanging_strain(nx: u32, ny: u32, stiffness: Stiffness, shear: Stiffness) -> f
 fn modulus_stiffness_stretch_is_resolution_independent() {
     let y = Stiffness::Modulus(200.0);
     let coarse = hanging_strain(16, 16, y, y);
-    let fine = hanging_strain(48, 48, y, y);
+    let fine = hanging_strain(64, 64, y, y);
     assert!(coarse > 1e-3, "the cloth should stretch measurably ({coarse})");
-    assert!((fine / coarse - 1.0).abs() < 0.05, "16² {coarse} vs 48² {fine}");
+    assert!((fine / coarse - 1.0).abs() < 0.05, "16² {coarse} vs 64² {fine}");
 }
 
 /// On non-square cells the modulus rule keeps structural and bend springs
