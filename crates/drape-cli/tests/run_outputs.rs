@@ -113,11 +113,11 @@ fn help_explains_every_option() {
     let dir = scratch("help");
     let o = drape(&dir, &["run", "--help"]);
     let h = stdout(&o);
-    for opt in ["--frames", "--out", "--format", "--threads", "--quiet", "built-in scene", "obj", "ply", "glb"] {
+    for opt in ["--frames", "--out", "--format", "--threads", "--quiet", "built-in scene", "obj", "ply", "glb", "--checkpoint-every", "drape resume DIR", "--force", "2 GiB"] {
         assert!(h.contains(opt), "{opt} in\n{h}");
     }
     let top = stdout(&drape(&dir, &["--help"]));
-    for cmd in ["run", "scenes", "init"] {
+    for cmd in ["run", "resume", "scenes", "init"] {
         assert!(top.contains(cmd), "{top}");
     }
 }
