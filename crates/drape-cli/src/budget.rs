@@ -70,16 +70,16 @@ pub fn check(e: Estimate, frames: u32, format: Format, dir: &Path, force: bool) 
     if force {
         return Ok(());
     }
-    if let Some(available) = available_memory() {
-        if e.memory > available {
-            bail!(
-                "this run needs an estimated {} of memory{}, but the machine has {} available: use a coarser cloth{}, or --force to try anyway",
-                human(e.memory),
-                if format == Format::Glb { format!(" (the GLB keeps all {} frames in memory)", frames as u64 + 1) } else { String::new() },
-                human(available),
-                if format == Format::Glb { ", fewer frames or the obj/ply format" } else { "" }
-            );
-        }
+    if let Some(available) = available_memory()
+        && e.memory > available
+    {
+        bail!(
+            "this run needs an estimated {} of memory{}, but the machine has {} available: use a coarser cloth{}, or --force to try anyway",
+            human(e.memory),
+            if format == Format::Glb { format!(" (the GLB keeps all {} frames in memory)", frames as u64 + 1) } else { String::new() },
+            human(available),
+            if format == Format::Glb { ", fewer frames or the obj/ply format" } else { "" }
+        );
     }
     if e.disk > DISK_LIMIT {
         bail!(

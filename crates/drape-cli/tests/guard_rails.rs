@@ -7,7 +7,9 @@ use std::path::Path;
 use support::*;
 
 /// Runs `drape ARGS` in `dir`; returns exit code, stderr and the child's
-/// peak resident memory [bytes] (from wait4).
+/// peak resident memory [bytes] (from wait4, which reaps the child: clippy
+/// does not see that).
+#[allow(clippy::zombie_processes)]
 fn run_measured(dir: &Path, args: &[&str]) -> (Option<i32>, String, u64) {
     let child = spawn_drape(dir, args);
     let pid = child.id() as i32;

@@ -86,7 +86,7 @@ fn after_sigkill_every_frame_present_is_complete_and_the_run_resumes() {
     let frames = complete_frames(&out);
     let c = Checkpoint::read(&std::fs::read(out.join(CHECKPOINT_FILE_NAME)).unwrap()).unwrap();
     let k = c.frame as usize;
-    assert!(k >= 4 && k % 4 == 0, "a periodic checkpoint, at frame {k}");
+    assert!(k >= 4 && k.is_multiple_of(4), "a periodic checkpoint, at frame {k}");
     assert!(frames.len() > k && frames.iter().enumerate().all(|(i, &f)| i == f), "frames 0..={}: {frames:?}", frames.len() - 1);
     // Resume goes on from the checkpoint, rewriting the frames after it identically.
     resume_matches_a_straight_run(&dir, "kill", frames.len() + 3);
