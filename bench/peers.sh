@@ -19,6 +19,7 @@ out=$root/target/peers
 mkdir -p "$out"
 json=$out/results.jsonl
 : >"$json"
+: >"$out/checks.jsonl"
 SIZES=${SIZES:-"64 128 256"}
 SIZES2=${SIZES2:-"64 128"}
 SUBSTEPS=${SUBSTEPS:-2000}
