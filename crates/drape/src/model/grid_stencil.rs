@@ -55,8 +55,8 @@ impl GridStencil {
             st.stiffness[o][a as usize] = springs.stiffness[s];
             st.damping[o][a as usize] = springs.damping[s];
         }
-        // Interior vertices must have all twelve springs, or the stencil's
-        // sum would differ from the gather's.
+        // A grid built by `topology::grid_springs` gives every interior vertex
+        // all twelve springs; anything else is not the grid this layout assumes.
         for j in 2..ny - 2 {
             for i in 2..nx - 2 {
                 let v = (j * nx + i) as usize;
