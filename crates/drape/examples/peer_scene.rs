@@ -35,9 +35,13 @@ fn main() {
     }
     let t0 = Instant::now();
     let mut max_overlaps = 0;
-    for _ in 0..total {
-        let r = solver.step(&model, &mut state, dt).expect("the benchmark is stable");
+    // In batches of 100 steps, as `drape run` steps a frame: one hand-off to the worker threads per batch.
+    let mut left = total;
+    while left > 0 {
+        let count = left.min(100);
+        let r = solver.steps(&model, &mut state, dt, count as u32).expect("the benchmark is stable");
         max_overlaps = max_overlaps.max(r.marbles.remaining_pairs);
+        left -= count;
     }
     let wall = t0.elapsed().as_secs_f64();
     let p = &state.positions;

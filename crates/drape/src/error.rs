@@ -75,3 +75,8 @@ pub enum StepError {
 /// The hint the guard gives for an unstable spring system.
 pub(crate) const BLOWUP_HINT: &str =
     "use a smaller time step (more substeps per frame), more damping, softer springs, or the symplectic Euler / RK4 integrator";
+
+/// The worker threads of a solver could not be started.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("cannot start the worker threads: {0}")]
+pub struct ThreadsError(pub String);

@@ -26,14 +26,14 @@ pub mod forces;
 pub mod integrate;
 pub mod intersect;
 pub mod model;
-mod parallel;
+pub mod parallel;
 mod simd;
 pub mod self_collision;
 pub mod solver;
 pub mod state;
 pub mod topology;
 
-pub use error::{ModelError, StepError};
+pub use error::{ModelError, StepError, ThreadsError};
 pub use glam::{Quat, Vec3};
 pub use integrate::Integrator;
 pub use model::{

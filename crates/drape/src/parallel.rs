@@ -46,6 +46,50 @@ pub fn for_each_chunk2_with<A: Send, B: Send, S: Send>(
     }
 }
 
+/// A pool of worker threads of its own, for a solver that should not use
+/// rayon's global pool (see [`crate::Solver::with_threads`]).
+#[derive(Debug, Clone, Default)]
+pub struct Pool {
+    #[cfg(feature = "parallel")]
+    pool: Option<std::sync::Arc<rayon::ThreadPool>>,
+}
+
+impl Pool {
+    /// A pool of `threads` workers (1 runs everything on one worker).
+    pub fn with_threads(threads: usize) -> Result<Pool, crate::error::ThreadsError> {
+        #[cfg(feature = "parallel")]
+        {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads.max(1)).build().map_err(|e| crate::error::ThreadsError(e.to_string()))?;
+            Ok(Pool { pool: Some(std::sync::Arc::new(pool)) })
+        }
+        #[cfg(not(feature = "parallel"))]
+        {
+            let _ = threads;
+            Ok(Pool {})
+        }
+    }
+
+    /// Runs `f` on a worker thread of this pool (or of the global pool, for
+    /// the default), so the parallel loops inside it split work among the
+    /// workers directly: a caller outside the pool otherwise hands each loop
+    /// over and sleeps until it is done, which costs tens of microseconds a
+    /// loop, as much as a whole step of a small cloth. Already on a worker,
+    /// or without the `parallel` feature, `f` simply runs.
+    pub fn run<R: Send>(&self, f: impl FnOnce() -> R + Send) -> R {
+        #[cfg(feature = "parallel")]
+        {
+            if let Some(p) = &self.pool {
+                return p.install(f);
+            }
+            if rayon::current_thread_index().is_none() {
+                // `scope` runs its body on a worker of the global pool.
+                return rayon::scope(|_| f());
+            }
+        }
+        f()
+    }
+}
+
 /// Threads the parallel loops use (1 without the `parallel` feature).
 pub fn threads() -> usize {
     #[cfg(feature = "parallel")]

@@ -5,7 +5,9 @@
 use crate::collide::{self, ContactStats};
 use crate::error::{BLOWUP_HINT, StepError};
 use crate::integrate::{self, Integrator, IntegratorScratch};
+use crate::error::ThreadsError;
 use crate::model::Model;
+use crate::parallel::Pool;
 use crate::self_collision::{self, MarbleStats};
 use crate::state::State;
 use glam::Vec3;
@@ -56,6 +58,7 @@ pub struct Solver {
     /// Positions at the start of the current step.
     start: Vec<Vec3>,
     marbles: self_collision::Workspace,
+    pool: Pool,
 }
 
 impl Solver {
@@ -66,7 +69,16 @@ impl Solver {
             integrator: IntegratorScratch::new(n, settings.integrator),
             start: vec![Vec3::ZERO; n],
             marbles: self_collision::Workspace::default(),
+            pool: Pool::default(),
         }
+    }
+
+    /// Runs this solver's parallel loops on `threads` worker threads of its
+    /// own instead of rayon's global pool (by default one per core). Results
+    /// are the same bits for every thread count.
+    pub fn with_threads(mut self, threads: usize) -> Result<Solver, ThreadsError> {
+        self.pool = Pool::with_threads(threads)?;
+        Ok(self)
     }
 
     pub fn settings(&self) -> &SolverSettings {
@@ -75,14 +87,42 @@ impl Solver {
 
     /// Advances `state` by `dt` seconds.
     pub fn step(&mut self, model: &Model, state: &mut State, dt: f32) -> Result<StepReport, StepError> {
+        let pool = self.pool.clone();
+        pool.run(|| self.step_on_worker(model, state, dt))
+    }
+
+    /// Advances by one frame of `frame_dt` seconds in `substeps` equal steps.
+    pub fn frame(&mut self, model: &Model, state: &mut State, frame_dt: f32, substeps: u32) -> Result<StepReport, StepError> {
+        self.steps(model, state, frame_dt / substeps.max(1) as f32, substeps.max(1))
+    }
+
+    /// Takes `count` steps of `dt` seconds, all on one worker thread (see
+    /// [`crate::parallel::Pool::run`]: much cheaper than `count` calls of
+    /// [`Self::step`] for a small cloth), and checks the whole guard at the end.
+    pub fn steps(&mut self, model: &Model, state: &mut State, dt: f32, count: u32) -> Result<StepReport, StepError> {
+        let pool = self.pool.clone();
+        pool.run(|| {
+            let mut total = StepReport::default();
+            for _ in 0..count {
+                let r = self.step_on_worker(model, state, dt)?;
+                total.merge(&r);
+            }
+            if count > 0 {
+                self.guard(model, state, state.step - 1, true)?;
+            }
+            Ok(total)
+        })
+    }
+
+    fn step_on_worker(&mut self, model: &Model, state: &mut State, dt: f32) -> Result<StepReport, StepError> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(StepError::InvalidTimeStep(dt));
         }
         let t0 = state.time;
         let passes = self.settings.collision_passes;
-        let contacts = integrate::advance(self.settings.integrator, model, state, dt, &mut self.integrator, &mut self.start, passes);
+        let adv = integrate::advance(self.settings.integrator, model, state, dt, self.settings.max_stretch, &mut self.integrator, &mut self.start, passes);
         let t1 = t0 + dt as f64;
-        let mut report = StepReport { contacts, ..StepReport::default() };
+        let mut report = StepReport { contacts: adv.contacts, ..StepReport::default() };
         if let Some(settings) = &model.self_collision {
             report.marbles = self_collision::respond(model, settings, &self.start, state, dt, &mut self.marbles);
             if report.marbles.moved > 0 && !model.colliders.is_empty() {
@@ -94,50 +134,61 @@ impl Solver {
         state.time = t1;
         let step = state.step;
         state.step += 1;
-        // Runaway stretch persists, so it is enough to look every few steps
-        // (and at the end of every frame); non-finite values are looked for
-        // after every step.
-        self.guard(model, state, step, step % STRETCH_CHECK_INTERVAL == 0)?;
-        Ok(report)
-    }
-
-    /// Advances by one frame of `frame_dt` seconds in `substeps` equal steps.
-    pub fn frame(&mut self, model: &Model, state: &mut State, frame_dt: f32, substeps: u32) -> Result<StepReport, StepError> {
-        let dt = frame_dt / substeps.max(1) as f32;
-        let mut total = StepReport::default();
-        for _ in 0..substeps.max(1) {
-            let r = self.step(model, state, dt)?;
-            total.merge(&r);
+        match adv.checked {
+            // The fused step checked every new value and every spring of the
+            // start-of-step positions on the way, for free: what is left is
+            // to find the culprit when it found one, and to look again at
+            // values the marbles moved afterwards.
+            Some(c) => {
+                if c.overstretched_at_start {
+                    self.check_stretch(model, &self.start, step.saturating_sub(1), t0)?;
+                }
+                if c.non_finite || report.marbles.moved > 0 {
+                    self.check_finite(state, step)?;
+                }
+            }
+            // Runaway stretch persists, so it is enough to look every few
+            // steps (and at the end of every frame); non-finite values are
+            // looked for after every step.
+            None => self.guard(model, state, step, step % STRETCH_CHECK_INTERVAL == 0)?,
         }
-        self.guard(model, state, state.step - 1, true)?;
-        Ok(total)
+        Ok(report)
     }
 
     /// The blow-up guard: every value finite, no spring past the stretch limit.
     fn guard(&self, model: &Model, state: &State, step: u64, stretch: bool) -> Result<(), StepError> {
-        let fail = |vertex: usize, cause: String| StepError::BlowUp { step, time: state.time, vertex: vertex as u32, cause, hint: BLOWUP_HINT };
-        if !all_finite(&state.positions) || !all_finite(&state.velocities) {
-            for (i, (x, v)) in state.positions.iter().zip(&state.velocities).enumerate() {
-                if !x.is_finite() {
-                    return Err(fail(i, format!("non-finite position {x}")));
-                }
-                if !v.is_finite() {
-                    return Err(fail(i, format!("non-finite velocity {v}")));
-                }
-            }
-        }
-        if !stretch {
+        self.check_finite(state, step)?;
+        if stretch { self.check_stretch(model, &state.positions, step, state.time) } else { Ok(()) }
+    }
+
+    fn check_finite(&self, state: &State, step: u64) -> Result<(), StepError> {
+        if all_finite(&state.positions) && all_finite(&state.velocities) {
             return Ok(());
         }
-        if let Some(s) = model.springs.first_overstretched(&state.positions, self.settings.max_stretch) {
-            let sp = &model.springs;
-            let ratio = (state.positions[sp.a[s] as usize] - state.positions[sp.b[s] as usize]).length() / sp.rest[s];
-            return Err(fail(
-                model.springs.a[s] as usize,
-                format!("a {} spring stretched to {ratio:.1}x its rest length (limit {}x)", model.springs.kind[s].name(), self.settings.max_stretch),
-            ));
+        let fail = |vertex: usize, cause: String| StepError::BlowUp { step, time: state.time, vertex: vertex as u32, cause, hint: BLOWUP_HINT };
+        for (i, (x, v)) in state.positions.iter().zip(&state.velocities).enumerate() {
+            if !x.is_finite() {
+                return Err(fail(i, format!("non-finite position {x}")));
+            }
+            if !v.is_finite() {
+                return Err(fail(i, format!("non-finite velocity {v}")));
+            }
         }
         Ok(())
+    }
+
+    /// No spring of `positions` (the state after `step`, at `time`) past the stretch limit.
+    fn check_stretch(&self, model: &Model, positions: &[Vec3], step: u64, time: f64) -> Result<(), StepError> {
+        let Some(s) = model.springs.first_overstretched(positions, self.settings.max_stretch) else { return Ok(()) };
+        let sp = &model.springs;
+        let ratio = (positions[sp.a[s] as usize] - positions[sp.b[s] as usize]).length() / sp.rest[s];
+        Err(StepError::BlowUp {
+            step,
+            time,
+            vertex: sp.a[s],
+            cause: format!("a {} spring stretched to {ratio:.1}x its rest length (limit {}x)", sp.kind[s].name(), self.settings.max_stretch),
+            hint: BLOWUP_HINT,
+        })
     }
 }
 

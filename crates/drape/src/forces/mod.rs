@@ -8,11 +8,13 @@
 //! vertex right away (the fused symplectic Euler step).
 
 mod aero;
+pub mod spring_law;
 pub mod springs;
 pub mod stencil;
 mod store;
 
 use crate::collide::{ContactStats, StepContacts};
+
 use crate::model::{GridStencil, Model};
 use crate::parallel;
 use glam::Vec3;
@@ -49,25 +51,48 @@ pub fn compute(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScratch
 pub fn compute_with(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScratch, out: &mut [Vec3], path: SpringPath) {
     // `()` is zero-sized: this vector allocates nothing.
     let mut none = vec![(); out.len()];
-    run(model, x, v, scratch, path, &ForceStore, out, &mut none);
+    run(model, x, v, f32::INFINITY, scratch, path, &ForceStore, out, &mut none);
 }
 
 /// One fused symplectic Euler step: each vertex's new position and velocity
 /// [m, m/s] go to `x_out`, `v_out` as soon as its force is known, after the
 /// cloth–object response of `contacts` (the colliders posed for this step).
+/// Also checks the new values are finite and no spring of `x` is longer
+/// than `max_stretch` times its rest length.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn symplectic_step(
     model: &Model,
     x: &[Vec3],
     v: &[Vec3],
     dt: f32,
+    max_stretch: f32,
     contacts: Option<&StepContacts>,
     scratch: &mut ForceScratch,
     x_out: &mut [Vec3],
     v_out: &mut [Vec3],
-) -> ContactStats {
+) -> Tally {
     let store = SymplecticStore { dt, inv_mass: &model.inv_mass, contacts };
-    run(model, x, v, scratch, SpringPath::Auto, &store, x_out, v_out)
+    run(model, x, v, max_stretch * max_stretch, scratch, SpringPath::Auto, &store, x_out, v_out)
+}
+
+/// What a force evaluation found besides the forces, gathered over its work items.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(crate) struct Tally {
+    /// Cloth–object contacts of the fused step.
+    pub contacts: ContactStats,
+    /// Some new position or velocity of the fused step is NaN or infinite.
+    pub non_finite: bool,
+    /// Some spring of the *input* positions is longer than the stretch limit
+    /// (or its length is not finite).
+    pub overstretched: bool,
+}
+
+impl Tally {
+    fn add(&mut self, o: &Tally) {
+        self.contacts.add(&o.contacts);
+        self.non_finite |= o.non_finite;
+        self.overstretched |= o.overstretched;
+    }
 }
 
 /// What every work item reads.
@@ -76,6 +101,8 @@ pub(crate) struct Context<'a> {
     pub x: &'a [Vec3],
     pub v: &'a [Vec3],
     triangle_force: Option<&'a [Vec3]>,
+    /// (Stretch limit)²: a spring with l² > this · l₀² is reported as overstretched.
+    pub stretch2: f32,
 }
 
 impl Context<'_> {
@@ -91,18 +118,17 @@ impl Context<'_> {
         f
     }
 
-    /// [`Self::total`] for a block of lanes starting at vertex `g0`, in the same order.
+    /// [`Self::total`] for a block of lanes starting at vertex `g0` with masses `m`, in the same order.
     #[inline(always)]
-    fn total_lanes(&self, g0: usize, lanes: Range<usize>, spring: &[Lane; 3], v: [&Lane; 3]) -> [Lane; 3] {
+    fn total_lanes(&self, g0: usize, lanes: Range<usize>, spring: &[Lane; 3], v: [&Lane; 3], m: &Lane) -> [Lane; 3] {
         let fp = &self.model.forces;
-        let m = &self.model.mass[g0..g0 + LANES];
         let (g, w, drag) = (fp.gravity.to_array(), fp.wind.to_array(), fp.drag);
         let mut f = [[0.0f32; LANES]; 3];
-        for c in 0..3 {
-            for l in 0..LANES {
-                let mut t = m[l] * g[c] - (m[l] * drag) * (v[c][l] - w[c]);
-                t += spring[c][l];
-                f[c][l] = t;
+        // Lanes outermost, so the compiler vectorises across them.
+        for l in 0..LANES {
+            for c in 0..3 {
+                let t = m[l] * g[c] - (m[l] * drag) * (v[c][l] - w[c]);
+                f[c][l] = t + spring[c][l];
             }
         }
         if self.triangle_force.is_some() {
@@ -131,7 +157,7 @@ fn band_rows(ny: usize) -> usize {
 }
 
 #[allow(clippy::too_many_arguments)]
-fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScratch, path: SpringPath, store: &S, a: &mut [S::A], b: &mut [S::B]) -> ContactStats {
+fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], stretch2: f32, scratch: &mut ForceScratch, path: SpringPath, store: &S, a: &mut [S::A], b: &mut [S::B]) -> Tally {
     let fp = &model.forces;
     let aero = fp.aero_coefficient > 0.0 && fp.air_density > 0.0;
     if aero {
@@ -140,11 +166,11 @@ fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScrat
     }
     let stencils: &[GridStencil] = if path == SpringPath::Auto { &model.grid_stencils } else { &[] };
     scratch.bands.resize_with(stencils.len(), Vec::new);
-    let ctx = Context { model, x, v, triangle_force: if aero { Some(&scratch.triangle_force) } else { None } };
+    let ctx = Context { model, x, v, triangle_force: if aero { Some(&scratch.triangle_force) } else { None }, stretch2 };
     // Vertices in order: each grid cloth banded, everything between gathered.
     let (mut a, mut b) = (a, b);
     let mut next = 0usize;
-    let mut stats = ContactStats::default();
+    let mut stats = Tally::default();
     for (st, bands) in stencils.iter().zip(scratch.bands.iter_mut()) {
         let (base, n, nx, ny) = (st.base as usize, (st.nx * st.ny) as usize, st.nx as usize, st.ny as usize);
         let (ga, ra) = std::mem::take(&mut a).split_at_mut(base - next);
@@ -159,7 +185,7 @@ fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScrat
             stencil::band(&ctx, st, band, sc, store, (oa, ob, base + k * rows * nx));
         });
         for band in bands.iter() {
-            stats.add(&band.contacts);
+            stats.add(&band.tally);
         }
         (a, b, next) = (ra, rb, base + n);
     }
@@ -168,20 +194,22 @@ fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScrat
 }
 
 /// The general gather for the vertices whose outputs are `a`, `b`, from global vertex `start`.
-fn gather_range<S: Store>(ctx: &Context, store: &S, a: &mut [S::A], b: &mut [S::B], start: usize) -> ContactStats {
+fn gather_range<S: Store>(ctx: &Context, store: &S, a: &mut [S::A], b: &mut [S::B], start: usize) -> Tally {
     // At most MAX_CHUNKS work items of at least CHUNK vertices, each with its statistics.
     const MAX_CHUNKS: usize = 64;
     let chunk = a.len().div_ceil(MAX_CHUNKS).max(CHUNK);
-    let mut parts = [ContactStats::default(); MAX_CHUNKS];
+    let mut parts = [Tally::default(); MAX_CHUNKS];
     let chunks = a.len().div_ceil(chunk);
     parallel::for_each_chunk2_with(a, b, chunk, &mut parts[..chunks], |k, ca, cb, acc| {
         let first = start + k * chunk;
         for i in first..first + ca.len() {
-            let f = ctx.total(i, springs::gather(&ctx.model.gather, ctx.x, ctx.v, i));
+            let (spring, longest2) = springs::gather(&ctx.model.gather, ctx.x, ctx.v, i);
+            acc.overstretched |= longest2 > ctx.stretch2;
+            let f = ctx.total(i, spring);
             store.one(ca, cb, acc, first, i, f, ctx.x[i], ctx.v[i]);
         }
     });
-    let mut stats = ContactStats::default();
+    let mut stats = Tally::default();
     for p in &parts[..chunks] {
         stats.add(p);
     }

@@ -1,89 +1,80 @@
-//! The vectorised spring kernel for grid cloths, band by band.
+//! The vectorised spring kernel for grid cloths, band by band and row by row.
 //!
 //! A grid cloth is cut into bands of rows, each an independent work item
-//! with buffers of its own: (1) copy the band's positions and velocities,
-//! plus two rows of halo on each side, into structure-of-arrays form;
-//! (2) compute the force of every spring once, at its lower-index end, for
-//! the six forward neighbour offsets (+1, +2, nx−1, nx, nx+1, 2·nx) of each
-//! vertex of the band and of the two rows above it; (3) for each vertex of
-//! the band, sum minus its six backward springs and plus its six forward
-//! ones, and hand the total to a [`Store`]. Sixteen vertices go at once.
+//! with buffers of its own. A band walks its rows, starting two rows above
+//! its first (the halo). For row r it (1) copies row r + 2 of the positions
+//! and velocities into a ring of three structure-of-arrays rows; (2) computes
+//! the force of every spring starting in row r, once, at its lower-index end,
+//! for the six forward neighbour offsets (+1, +2, nx−1, nx, nx+1, 2·nx) into
+//! a ring of three force rows; (3) if r is the band's own, sums for each of
+//! its vertices minus its six backward springs (rows r − 2 … r) and plus its
+//! six forward ones, and hands the total to a [`Store`]. Sixteen vertices go
+//! at once; the rings (about 30 KB at 128 columns) stay in the L1 cache.
 //!
-//! The arithmetic is that of [`super::springs::gather`], in the same order,
-//! with no fused multiply–add: a spring's force seen from its other end is the
-//! exact negation (IEEE subtraction and multiplication are sign-symmetric), a
-//! missing spring (k = c = 0, across the border) contributes an exact zero,
-//! and lane-wise add, mul, div and sqrt give the same bits at every vector
-//! width. So the stencil gives exactly the gather's bits, whatever the
-//! processor or the banding: the gather is its oracle in the tests.
+//! The arithmetic is [`super::spring_law`], in the order of
+//! [`super::springs::gather`], with no fused multiply–add: a spring's force
+//! seen from its other end is the exact negation (IEEE subtraction and
+//! multiplication are sign-symmetric), a missing spring (k = c = 0, across
+//! the border, or a padding lane) contributes an exact zero, and lane-wise
+//! IEEE operations give the same bits at every vector width. So the stencil
+//! gives exactly the gather's bits, whatever the processor or the banding:
+//! the gather is its oracle in the tests.
 
 use super::Context;
+use super::spring_law;
 use super::store::Store;
 use crate::model::GridStencil;
 use std::ops::Range;
 
 /// Lanes per block.
-pub const LANES: usize = 16;
+pub const LANES: usize = crate::model::STENCIL_BLOCK;
 pub(crate) type Lane = [f32; LANES];
+
+/// Rows in the rings; a fourth force row stays zero and stands for the rows above the cloth.
+const RING: usize = 3;
 
 /// Buffers of one band.
 #[derive(Debug, Clone, Default)]
 pub struct BandScratch {
-    pos: [Vec<f32>; 3],
-    vel: [Vec<f32>; 3],
-    /// `force[o][c][k]`: component c of the force of the spring from buffer
-    /// vertex k to k + forward[o].
+    /// Ring of rows: position x, y, z, then velocity x, y, z.
+    state: [Vec<f32>; 6],
+    /// `force[o][c]`: ring of rows of component c of the force of the spring
+    /// from a vertex to its forward neighbour o.
     force: [[Vec<f32>; 3]; 6],
-    /// Contact statistics of the band's last evaluation.
-    pub(crate) contacts: crate::collide::ContactStats,
+    /// Contacts and checks of the band's last evaluation.
+    pub(crate) tally: super::Tally,
 }
 
-/// The rows a band computes, and the layout of its buffers.
-#[derive(Debug, Clone)]
-struct Layout {
+/// Where things are in the ring buffers: a row has `LANES` zeros of padding
+/// on each side, so the neighbour loads at columns −2 … width + 1 stay in bounds.
+#[derive(Debug, Clone, Copy)]
+struct Ring {
     nx: usize,
-    /// Zeros before and after the filled rows, so every neighbour load is in bounds.
-    pad: usize,
-    /// First row copied into the buffers (two above the band, clipped).
-    first_row: usize,
-    /// Rows copied: the band and two rows of halo on each side, clipped.
-    rows: Range<usize>,
+    ny: usize,
+    width: usize,
+    stride: usize,
 }
 
-impl Layout {
-    fn new(st: &GridStencil, band: &Range<usize>) -> Layout {
-        let (nx, ny) = (st.nx as usize, st.ny as usize);
-        let first_row = band.start.saturating_sub(2);
-        Layout { nx, pad: (2 * nx + 2).next_multiple_of(LANES), first_row, rows: first_row..(band.end + 2).min(ny) }
+impl Ring {
+    fn new(st: &GridStencil) -> Ring {
+        let width = st.width as usize;
+        Ring { nx: st.nx as usize, ny: st.ny as usize, width, stride: width + 2 * LANES }
     }
-    /// Buffer index of the cloth's local vertex `i`.
+    /// Buffer index of column 0 of cloth row `r` (negative: above the cloth).
     #[inline(always)]
-    fn at(&self, i: usize) -> usize {
-        self.pad + i - self.first_row * self.nx
+    fn row(&self, r: isize) -> usize {
+        let slot = if r < 0 { RING } else { r as usize % RING };
+        slot * self.stride + LANES
     }
     fn len(&self) -> usize {
-        2 * self.pad + self.rows.len() * self.nx
+        (RING + 1) * self.stride
     }
 }
 
 #[inline(always)]
 fn lane(s: &[f32], at: usize) -> &Lane {
-    // Callers stay within `pad` of the filled rows, which the padding covers.
+    // Callers stay within the padding of a row, or inside a padded parameter row.
     s[at..at + LANES].first_chunk::<LANES>().expect("stencil loads stay inside the padded buffers")
-}
-
-/// Blocks of LANES covering `range`: `(start, first_new_lane)`. A block
-/// never starts past `limit − LANES` (the stencil's arrays end at `limit`), so
-/// the last block may overlap its predecessor, and a short range gets one
-/// block that begins before it; the lanes before `first_new_lane` were done
-/// already or lie outside the range (recomputed lanes give the same bits).
-fn blocks(range: Range<usize>, limit: usize) -> impl Iterator<Item = (usize, usize)> {
-    let last = limit - LANES;
-    (0..range.len().div_ceil(LANES)).map(move |b| {
-        let nominal = range.start + b * LANES;
-        let start = nominal.min(range.end.saturating_sub(LANES)).min(last);
-        (start, nominal - start)
-    })
 }
 
 crate::simd::multiversion! {
@@ -94,44 +85,45 @@ crate::simd::multiversion! {
 
 #[inline(always)]
 fn band_body<S: Store>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: &mut BandScratch, store: &S, out: (&mut [S::A], &mut [S::B], usize)) {
-    let (x, v) = (ctx.x, ctx.v);
     let (oa, ob, start) = out;
-    let lay = Layout::new(st, &band);
-    sc.contacts = Default::default();
-    let len = lay.len();
-    for a in sc.pos.iter_mut().chain(sc.vel.iter_mut()).chain(sc.force.iter_mut().flatten()) {
+    let ring = Ring::new(st);
+    sc.tally = Default::default();
+    let len = ring.len();
+    for a in sc.state.iter_mut().chain(sc.force.iter_mut().flatten()) {
         if a.len() != len {
+            // Padding and the zero row are never written afterwards.
             *a = vec![0.0; len];
         }
     }
-    let nx = lay.nx;
-    let base = st.base as usize;
-    // (1) SoA copy of the filled rows.
-    let filled = base + lay.rows.start * nx..base + lay.rows.end * nx;
-    let (p0, p1) = (lay.pad, lay.pad + filled.len());
-    for (src, dst) in [(&x[filled.clone()], &mut sc.pos), (&v[filled.clone()], &mut sc.vel)] {
-        let [a, b, c] = dst;
-        deinterleave(bytemuck::cast_slice(src), &mut a[p0..p1], &mut b[p0..p1], &mut c[p0..p1]);
-    }
-    // (2) Forward springs of the band and the two rows above it.
-    let n = (st.nx * st.ny) as usize;
-    let springs = lay.first_row * nx..band.end * nx;
-    for o in 0..6 {
-        for (i, _) in blocks(springs.clone(), n) {
-            spring_block(st, &lay, &sc.pos, &sc.vel, o, i, &mut sc.force[o]);
+    let first = band.start.saturating_sub(2);
+    load_row(ctx, st, &ring, first, &mut sc.state);
+    load_row(ctx, st, &ring, first + 1, &mut sc.state);
+    for r in first..band.end {
+        load_row(ctx, st, &ring, r + 2, &mut sc.state);
+        sc.tally.overstretched |= springs_of_row(st, &ring, r, &sc.state, &mut sc.force, ctx.stretch2);
+        if r >= band.start {
+            finish_row(ctx, st, &ring, r, sc, store, (&mut *oa, &mut *ob, start));
         }
     }
-    // (3) Per-vertex sums, handed to the store with the vertex's SoA state.
-    let own = band.start * nx..band.end * nx;
-    for (i, first_new) in blocks(own.clone(), n) {
-        let spring = sum_block(st, &lay, &sc.force, i);
-        let a = lay.at(i);
-        let xs = [lane(&sc.pos[0], a), lane(&sc.pos[1], a), lane(&sc.pos[2], a)];
-        let vs = [lane(&sc.vel[0], a), lane(&sc.vel[1], a), lane(&sc.vel[2], a)];
-        let (g0, l1) = (base + i, LANES.min(own.end - i));
-        let f = ctx.total_lanes(g0, first_new..l1, &spring, vs);
-        store.lanes(oa, ob, &mut sc.contacts, start, g0, first_new..l1, &f, xs, vs);
+}
+
+/// Copies row `r` of the positions and velocities into its ring slot
+/// (zeros past the last row, where only missing springs look).
+#[inline(always)]
+fn load_row(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, state: &mut [Vec<f32>; 6]) {
+    let at = ring.row(r as isize);
+    let [px, py, pz, vx, vy, vz] = state;
+    if r >= ring.ny {
+        for a in [px, py, pz, vx, vy, vz] {
+            a[at..at + ring.nx].fill(0.0);
+        }
+        return;
     }
+    let g = st.base as usize + r * ring.nx;
+    let cells = g..g + ring.nx;
+    let (x, v) = (&ctx.x[cells.clone()], &ctx.v[cells]);
+    deinterleave(bytemuck::cast_slice(x), &mut px[at..at + ring.nx], &mut py[at..at + ring.nx], &mut pz[at..at + ring.nx]);
+    deinterleave(bytemuck::cast_slice(v), &mut vx[at..at + ring.nx], &mut vy[at..at + ring.nx], &mut vz[at..at + ring.nx]);
 }
 
 /// Splits x0 y0 z0 x1 y1 z1 ... into three arrays.
@@ -144,54 +136,94 @@ fn deinterleave(src: &[f32], a: &mut [f32], b: &mut [f32], c: &mut [f32]) {
     }
 }
 
-/// Forces of the springs from local vertices i..i+LANES to i+forward[o]..:
-/// F = (k·(l − l₀) + c·(v_j − v_i)·n)·n.
+/// Forces of the springs from row `r` to their six forward neighbours; true
+/// when one is longer than √`stretch2` times its rest length.
 #[inline(always)]
-fn spring_block(st: &GridStencil, lay: &Layout, pos: &[Vec<f32>; 3], vel: &[Vec<f32>; 3], o: usize, i: usize, out: &mut [Vec<f32>; 3]) {
-    let (a, b) = (lay.at(i), lay.at(i) + st.forward[o] as usize);
-    let xi = [lane(&pos[0], a), lane(&pos[1], a), lane(&pos[2], a)];
-    let vi = [lane(&vel[0], a), lane(&vel[1], a), lane(&vel[2], a)];
-    let xj = [lane(&pos[0], b), lane(&pos[1], b), lane(&pos[2], b)];
-    let vj = [lane(&vel[0], b), lane(&vel[1], b), lane(&vel[2], b)];
-    let (rest, k, c) = (lane(&st.rest[o], i), lane(&st.stiffness[o], i), lane(&st.damping[o], i));
+fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, state: &[Vec<f32>; 6], force: &mut [[Vec<f32>; 3]; 6], stretch2: f32) -> bool {
+    let ri = r as isize;
+    let a0 = ring.row(ri);
+    // Buffer index of the neighbour of column 0 for each forward offset.
+    let (down, down2) = (ring.row(ri + 1), ring.row(ri + 2));
+    let b0 = [a0 + 1, a0 + 2, down - 1, down, down + 1, down2];
+    let mut over = false;
+    for (o, (b0, out)) in b0.into_iter().zip(force.iter_mut()).enumerate() {
+        for col in (0..ring.width).step_by(LANES) {
+            let p = r * ring.width + col;
+            let params = [lane(&st.rest[o], p), lane(&st.stiffness[o], p), lane(&st.damping[o], p)];
+            over |= spring_block(state, a0 + col, b0 + col, params, out, stretch2);
+        }
+    }
+    over
+}
+
+/// Forces of the springs from buffer index a.. to b..:
+/// [`spring_law::force`] lane by lane, written at a.. of `out`. True when a
+/// spring (rest length > 0: not a missing one) has l² > `stretch2`·l₀² or a
+/// length that is not finite.
+#[inline(always)]
+#[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a <= b)` is also true for NaN, on purpose
+fn spring_block(s: &[Vec<f32>; 6], a: usize, b: usize, [rest, k, c]: [&Lane; 3], out: &mut [Vec<f32>; 3], stretch2: f32) -> bool {
+    let [xi, yi, zi, ui, vi, wi] = std::array::from_fn(|q| lane(&s[q], a));
+    let [xj, yj, zj, uj, vj, wj] = std::array::from_fn(|q| lane(&s[q], b));
     let mut f = [[0.0f32; LANES]; 3];
+    let mut over = false;
     for l in 0..LANES {
-        let dx = xj[0][l] - xi[0][l];
-        let dy = xj[1][l] - xi[1][l];
-        let dz = xj[2][l] - xi[2][l];
-        let len = (dx * dx + dy * dy + dz * dz).sqrt();
-        let inv = if len > 0.0 { 1.0 / len } else { 0.0 };
-        let (nx, ny, nz) = (dx * inv, dy * inv, dz * inv);
-        let rel = (vj[0][l] - vi[0][l]) * nx + (vj[1][l] - vi[1][l]) * ny + (vj[2][l] - vi[2][l]) * nz;
-        let mag = k[l] * (len - rest[l]) + c[l] * rel;
-        f[0][l] = mag * nx;
-        f[1][l] = mag * ny;
-        f[2][l] = mag * nz;
+        let d = [xj[l] - xi[l], yj[l] - yi[l], zj[l] - zi[l]];
+        let dv = [uj[l] - ui[l], vj[l] - vi[l], wj[l] - wi[l]];
+        let (fl, l2) = spring_law::force(d, dv, rest[l], k[l], c[l]);
+        (f[0][l], f[1][l], f[2][l]) = (fl[0], fl[1], fl[2]);
+        over |= !(l2 <= stretch2 * rest[l] * rest[l]) & (rest[l] != 0.0);
     }
     for (comp, out) in f.iter().zip(out.iter_mut()) {
         out[a..a + LANES].copy_from_slice(comp);
     }
+    over
 }
 
-/// The total spring force on local vertices i..i+LANES, in the gather's order.
+/// Sums the spring forces on row `r` and hands each vertex's total to the store.
 #[inline(always)]
-fn sum_block(st: &GridStencil, lay: &Layout, force: &[[Vec<f32>; 3]; 6], i: usize) -> [Lane; 3] {
+fn finish_row<S: Store>(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, sc: &mut BandScratch, store: &S, out: (&mut [S::A], &mut [S::B], usize)) {
+    let (oa, ob, start) = out;
+    let ri = r as isize;
+    let (up2, up, here) = (ring.row(ri - 2), ring.row(ri - 1), ring.row(ri));
+    // Backward springs, most distant first (offsets 2nx, nx+1, nx, nx−1, 2, 1):
+    // the buffer index, for column 0, of the vertex each starts from.
+    let back = [up2, up - 1, up, up + 1, here - 2, here - 1];
+    let model = ctx.model;
+    for col in (0..ring.width).step_by(LANES) {
+        let spring = sum_block(&sc.force, back, here, col);
+        let a = here + col;
+        let xs = [lane(&sc.state[0], a), lane(&sc.state[1], a), lane(&sc.state[2], a)];
+        let vs = [lane(&sc.state[3], a), lane(&sc.state[4], a), lane(&sc.state[5], a)];
+        let g0 = st.base as usize + r * ring.nx + col;
+        let valid = (ring.nx - col).min(LANES);
+        // Masses of the block; padding lanes get zeros (no force, no motion).
+        let (mut m, mut w) = ([0.0f32; LANES], [0.0f32; LANES]);
+        m[..valid].copy_from_slice(&model.mass[g0..g0 + valid]);
+        w[..valid].copy_from_slice(&model.inv_mass[g0..g0 + valid]);
+        let f = ctx.total_lanes(g0, 0..valid, &spring, vs, &m);
+        store.lanes(oa, ob, &mut sc.tally, start, g0, 0..valid, &f, xs, vs, &w);
+    }
+}
+
+/// The total spring force on the block at column `col` of the row at buffer
+/// index `here`, in the gather's order.
+#[inline(always)]
+fn sum_block(force: &[[Vec<f32>; 3]; 6], back: [usize; 6], here: usize, col: usize) -> [Lane; 3] {
     let mut acc = [[0.0f32; LANES]; 3];
-    let a = lay.at(i);
-    // Backward springs, most distant first: minus the force seen from the other end...
-    for o in (0..6).rev() {
-        let b = a - st.forward[o] as usize;
+    // Minus the force seen from the other end...
+    for (o, b) in (0..6).rev().zip(back) {
         for c in 0..3 {
-            let f = lane(&force[o][c], b);
+            let f = lane(&force[o][c], b + col);
             for l in 0..LANES {
                 acc[c][l] += -f[l];
             }
         }
     }
     // ...then forward springs, nearest first.
-    for o in 0..6 {
+    for of in force {
         for c in 0..3 {
-            let f = lane(&force[o][c], a);
+            let f = lane(&of[c], here + col);
             for l in 0..LANES {
                 acc[c][l] += f[l];
             }

@@ -2,23 +2,24 @@
 //! outputs of the chunk of vertices being processed.
 
 use super::stencil::{LANES, Lane};
-use crate::collide::{ContactStats, StepContacts};
+use super::Tally;
+use crate::collide::StepContacts;
 use glam::Vec3;
 use std::ops::Range;
 
 /// Receives total forces, one vertex or one block of stencil lanes at a time,
 /// and writes into two output arrays whose chunk starts at global vertex
-/// `start`; `acc` gathers the contact statistics of the work item.
+/// `start`; `acc` gathers the contact statistics and checks of the work item.
 pub(crate) trait Store: Sync {
     type A: Send;
     type B: Send;
     /// Lanes `lanes` of the block starting at global vertex `g0`, with the
-    /// block's forces, positions and velocities as lanes.
+    /// block's forces, positions, velocities and inverse masses as lanes.
     #[allow(clippy::too_many_arguments)]
-    fn lanes(&self, a: &mut [Self::A], b: &mut [Self::B], acc: &mut ContactStats, start: usize, g0: usize, lanes: Range<usize>, f: &[Lane; 3], x: [&Lane; 3], v: [&Lane; 3]);
+    fn lanes(&self, a: &mut [Self::A], b: &mut [Self::B], acc: &mut Tally, start: usize, g0: usize, lanes: Range<usize>, f: &[Lane; 3], x: [&Lane; 3], v: [&Lane; 3], w: &Lane);
     /// One vertex.
     #[allow(clippy::too_many_arguments)]
-    fn one(&self, a: &mut [Self::A], b: &mut [Self::B], acc: &mut ContactStats, start: usize, i: usize, f: Vec3, x: Vec3, v: Vec3);
+    fn one(&self, a: &mut [Self::A], b: &mut [Self::B], acc: &mut Tally, start: usize, i: usize, f: Vec3, x: Vec3, v: Vec3);
 }
 
 /// Writes forces [N].
@@ -28,13 +29,13 @@ impl Store for ForceStore {
     type A = Vec3;
     type B = ();
     #[inline(always)]
-    fn lanes(&self, a: &mut [Vec3], _: &mut [()], _: &mut ContactStats, start: usize, g0: usize, lanes: Range<usize>, f: &[Lane; 3], _: [&Lane; 3], _: [&Lane; 3]) {
+    fn lanes(&self, a: &mut [Vec3], _: &mut [()], _: &mut Tally, start: usize, g0: usize, lanes: Range<usize>, f: &[Lane; 3], _: [&Lane; 3], _: [&Lane; 3], _: &Lane) {
         for l in lanes {
             a[g0 + l - start] = Vec3::new(f[0][l], f[1][l], f[2][l]);
         }
     }
     #[inline(always)]
-    fn one(&self, a: &mut [Vec3], _: &mut [()], _: &mut ContactStats, start: usize, i: usize, f: Vec3, _: Vec3, _: Vec3) {
+    fn one(&self, a: &mut [Vec3], _: &mut [()], _: &mut Tally, start: usize, i: usize, f: Vec3, _: Vec3, _: Vec3) {
         a[i - start] = f;
     }
 }
@@ -53,16 +54,15 @@ impl Store for SymplecticStore<'_> {
     type A = Vec3;
     type B = Vec3;
     #[inline(always)]
-    fn lanes(&self, xo: &mut [Vec3], vo: &mut [Vec3], acc: &mut ContactStats, start: usize, g0: usize, lanes: Range<usize>, f: &[Lane; 3], x: [&Lane; 3], v: [&Lane; 3]) {
-        let w = &self.inv_mass[g0..g0 + LANES];
+    fn lanes(&self, xo: &mut [Vec3], vo: &mut [Vec3], acc: &mut Tally, start: usize, g0: usize, lanes: Range<usize>, f: &[Lane; 3], x: [&Lane; 3], v: [&Lane; 3], w: &Lane) {
         let dt = self.dt;
         let (mut xn, mut vn) = ([[0.0f32; LANES]; 3], [[0.0f32; LANES]; 3]);
-        for c in 0..3 {
-            for l in 0..LANES {
-                let a = f[c][l] * w[l];
-                vn[c][l] = v[c][l] + a * dt;
-                xn[c][l] = x[c][l] + vn[c][l] * dt;
-            }
+        // Lanes outermost, so the compiler vectorises across them.
+        let ([fx, fy, fz], [x0, x1, x2], [v0, v1, v2]) = (f, x, v);
+        for l in 0..LANES {
+            let (vx, vy, vz) = (v0[l] + fx[l] * w[l] * dt, v1[l] + fy[l] * w[l] * dt, v2[l] + fz[l] * w[l] * dt);
+            (vn[0][l], vn[1][l], vn[2][l]) = (vx, vy, vz);
+            (xn[0][l], xn[1][l], xn[2][l]) = (x0[l] + vx * dt, x1[l] + vy * dt, x2[l] + vz * dt);
         }
         let k0 = g0 as isize - start as isize;
         if lanes == (0..LANES) {
@@ -77,6 +77,14 @@ impl Store for SymplecticStore<'_> {
                 vo[k] = Vec3::new(vn[0][l], vn[1][l], vn[2][l]);
             }
         }
+        // Every new value finite? Padding lanes hold zeros.
+        let mut bad = false;
+        for l in 0..LANES {
+            for c in 0..3 {
+                bad |= !(xn[c][l].is_finite() & vn[c][l].is_finite());
+            }
+        }
+        acc.non_finite |= bad;
         let Some(contacts) = self.contacts else { return };
         // Free vertices of the block that may touch a collider: resolved one by one.
         let mut free = 0u32;
@@ -89,17 +97,19 @@ impl Store for SymplecticStore<'_> {
             let l = todo.trailing_zeros() as usize;
             todo &= todo - 1;
             let k = (k0 + l as isize) as usize;
-            contacts.resolve(Vec3::new(x[0][l], x[1][l], x[2][l]), &mut xo[k], &mut vo[k], acc);
+            contacts.resolve(Vec3::new(x[0][l], x[1][l], x[2][l]), &mut xo[k], &mut vo[k], &mut acc.contacts);
+            acc.non_finite |= !(xo[k].is_finite() && vo[k].is_finite());
         }
     }
     #[inline(always)]
-    fn one(&self, xo: &mut [Vec3], vo: &mut [Vec3], acc: &mut ContactStats, start: usize, i: usize, f: Vec3, x: Vec3, v: Vec3) {
+    fn one(&self, xo: &mut [Vec3], vo: &mut [Vec3], acc: &mut Tally, start: usize, i: usize, f: Vec3, x: Vec3, v: Vec3) {
         let a = f * self.inv_mass[i];
         let mut vn = v + a * self.dt;
         let mut xn = x + vn * self.dt;
         if let Some(c) = self.contacts.filter(|_| self.inv_mass[i] != 0.0) {
-            c.resolve(x, &mut xn, &mut vn, acc);
+            c.resolve(x, &mut xn, &mut vn, &mut acc.contacts);
         }
+        acc.non_finite |= !(xn.is_finite() && vn.is_finite());
         vo[i - start] = vn;
         xo[i - start] = xn;
     }

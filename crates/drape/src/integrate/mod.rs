@@ -86,14 +86,35 @@ impl IntegratorScratch {
     }
 }
 
+/// What [`advance`] did besides advancing.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Advanced {
+    pub contacts: ContactStats,
+    /// The checks the fused symplectic Euler step made on the way, `None`
+    /// for the other integrators (the solver's guard then checks everything).
+    pub checked: Option<Checked>,
+}
+
+/// Checks made inside a step.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Checked {
+    /// A new position or velocity (of a free vertex, before pins are set) is not finite.
+    pub non_finite: bool,
+    /// A spring of the start-of-step positions is longer than the stretch
+    /// limit, or has a length that is not finite.
+    pub overstretched_at_start: bool,
+}
+
 /// Advances `state` by `dt` (positions, velocities; not the time or step
 /// counter, which the solver owns). Pinned vertices end at their group's
 /// position at t + dt with the group's mean velocity over the step.
 ///
 /// `start` receives the start-of-step positions. Then the cloth–object
 /// response (`passes` sweeps) moves free vertices out of colliders; the
-/// symplectic Euler step does that for each vertex as soon as it is advanced.
-pub fn advance(integrator: Integrator, model: &Model, state: &mut State, dt: f32, s: &mut IntegratorScratch, start: &mut Vec<Vec3>, passes: u32) -> ContactStats {
+/// symplectic Euler step does that for each vertex as soon as it is advanced,
+/// and checks finiteness and stretch (limit `max_stretch`) on the way.
+#[allow(clippy::too_many_arguments)]
+pub fn advance(integrator: Integrator, model: &Model, state: &mut State, dt: f32, max_stretch: f32, s: &mut IntegratorScratch, start: &mut Vec<Vec3>, passes: u32) -> Advanced {
     let t0 = state.time;
     let t1 = t0 + dt as f64;
     // Pinned velocities over the step are known in advance; the dashpots of
@@ -104,7 +125,7 @@ pub fn advance(integrator: Integrator, model: &Model, state: &mut State, dt: f32
     let fused = match integrator {
         Integrator::SymplecticEuler => {
             let contacts = StepContacts::new(model, t0, t1, passes);
-            Some(symplectic_euler::step(model, state, dt, s, start, contacts.as_ref()))
+            Some(symplectic_euler::step(model, state, dt, max_stretch, s, start, contacts.as_ref()))
         }
         other => {
             start.copy_from_slice(&state.positions);
@@ -117,11 +138,19 @@ pub fn advance(integrator: Integrator, model: &Model, state: &mut State, dt: f32
         }
     };
     // Written back after integrating, so every integrator leaves pins exactly on target.
+    let mut pins_finite = true;
     for &(v, p) in &targets {
         state.positions[v as usize] = p;
+        pins_finite &= p.is_finite();
     }
     s.pins = targets;
-    fused.unwrap_or_else(|| collide::respond(model, start, state, t0, t1, passes))
+    match fused {
+        Some(t) => Advanced {
+            contacts: t.contacts,
+            checked: Some(Checked { non_finite: t.non_finite || !pins_finite, overstretched_at_start: t.overstretched }),
+        },
+        None => Advanced { contacts: collide::respond(model, start, state, t0, t1, passes), checked: None },
+    }
 }
 
 /// Pinned vertices' positions at `t1`; sets their velocities to the group's mean over `[t0, t1]`.

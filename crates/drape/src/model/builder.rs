@@ -221,7 +221,8 @@ fn add_cloth(m: &mut Model, spec: &ClothSpec, f: &str) -> Result<(), ModelError>
     let base = m.rest_positions.len() as u32;
     let first_spring = m.springs.len();
     for &(a, b, kind) in &pairs {
-        let rest = (positions[a as usize] - positions[b as usize]).length();
+        // Measured as the force law measures lengths, so the rest shape is exactly at rest.
+        let rest = crate::forces::spring_law::length((positions[b as usize] - positions[a as usize]).to_array());
         if !(rest > 1e-9) {
             return Err(ModelError::mesh(
                 format!("{f}.mesh"),

@@ -2,12 +2,16 @@
 //! stencil: for each of the six "forward" neighbour offsets of a grid vertex
 //! (+1, +2, nx−1, nx, nx+1, 2·nx in index space), the rest length, stiffness
 //! and damping of the spring starting there, as flat arrays over the cloth's
-//! vertices (zero where no such spring exists). The backward neighbours read
-//! the same arrays at the neighbour's index. Built once from [`Springs`], so
+//! rows, each row padded with zeros to a whole number of vector blocks
+//! (zero also where no such spring exists). The backward neighbours read
+//! the same arrays at the neighbour's place. Built once from [`Springs`], so
 //! the values are bit-for-bit those of the general per-vertex gather.
 
 use super::springs::Springs;
 use std::ops::Range;
+
+/// Lanes of the stencil's vector blocks; rows are padded to a multiple of it.
+pub const BLOCK: usize = 16;
 
 /// Stencil data of one grid cloth.
 #[derive(Debug, Clone, PartialEq)]
@@ -18,8 +22,10 @@ pub struct GridStencil {
     pub ny: u32,
     /// Index offsets of the six forward neighbours, in increasing order.
     pub forward: [u32; 6],
-    /// `rest[o][i]`, `stiffness[o][i]`, `damping[o][i]`: the spring from local
-    /// vertex i to i + forward[o].
+    /// Padded row length of the arrays: nx rounded up to a multiple of [`BLOCK`].
+    pub width: u32,
+    /// `rest[o][r·width + i]`, `stiffness[o][..]`, `damping[o][..]`: the spring
+    /// from the vertex in row r, column i to the local vertex r·nx + i + forward[o].
     pub rest: [Vec<f32>; 6],
     pub stiffness: [Vec<f32>; 6],
     pub damping: [Vec<f32>; 6],
@@ -36,8 +42,9 @@ impl GridStencil {
         }
         let n = (nx * ny) as usize;
         let forward = [1, 2, nx - 1, nx, nx + 1, 2 * nx];
-        let zeros = || std::array::from_fn(|_| vec![0.0f32; n]);
-        let mut st = GridStencil { base: vertices.start, nx, ny, forward, rest: zeros(), stiffness: zeros(), damping: zeros() };
+        let width = (nx as usize).next_multiple_of(BLOCK);
+        let zeros = || std::array::from_fn(|_| vec![0.0f32; width * ny as usize]);
+        let mut st = GridStencil { base: vertices.start, nx, ny, forward, width: width as u32, rest: zeros(), stiffness: zeros(), damping: zeros() };
         let mut seen = vec![[false; 6]; n];
         for s in spring_range {
             let (a, b) = (springs.a[s] - vertices.start, springs.b[s] - vertices.start);
@@ -51,9 +58,10 @@ impl GridStencil {
                 return None;
             }
             seen[a as usize][o] = true;
-            st.rest[o][a as usize] = springs.rest[s];
-            st.stiffness[o][a as usize] = springs.stiffness[s];
-            st.damping[o][a as usize] = springs.damping[s];
+            let at = (a / nx) as usize * width + ai as usize;
+            st.rest[o][at] = springs.rest[s];
+            st.stiffness[o][at] = springs.stiffness[s];
+            st.damping[o][at] = springs.damping[s];
         }
         // A grid built by `topology::grid_springs` gives every interior vertex
         // all twelve springs; anything else is not the grid this layout assumes.

@@ -9,7 +9,7 @@ mod spec;
 mod springs;
 
 pub use builder::ModelBuilder;
-pub use grid_stencil::GridStencil;
+pub use grid_stencil::{BLOCK as STENCIL_BLOCK, GridStencil};
 pub use pins::PinGroup;
 pub use spec::*;
 pub use springs::{SpringGather, Springs};

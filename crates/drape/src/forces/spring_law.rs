@@ -1,0 +1,73 @@
+//! The force of one spring with its dashpot, shared by the per-vertex gather
+//! and the vectorised stencil so both give the same bits.
+//!
+//! F = (k·(l − l₀) + c·(v_j − v_i)·n)·n with n = d/l, d = x_j − x_i. The
+//! reciprocal length comes from [`inv_sqrt`], which uses only IEEE
+//! multiplications, subtractions and integer bit operations: no square root
+//! and no division, the two slowest vector instructions (on AVX-512 they
+//! cost more than the rest of the spring together). It gives the same bits
+//! at every vector width and on every processor.
+
+/// 1/√x for x > 0, and 0 for x ≤ 0 (a spring of zero length has no direction).
+/// A guess from the exponent bits, then three Newton steps
+/// y ← y·(3/2 − x/2·y²): relative error below 2e-7 over the whole normal
+/// range (f32's own 1/√x rounds to 9e-8), checked in the tests.
+#[inline(always)]
+pub fn inv_sqrt(x: f32) -> f32 {
+    let h = 0.5 * x;
+    let mut y = f32::from_bits(0x5f37_5a86u32.wrapping_sub(x.to_bits() >> 1));
+    y = y * (1.5 - h * y * y);
+    y = y * (1.5 - h * y * y);
+    y = y * (1.5 - h * y * y);
+    if x > 0.0 { y } else { 0.0 }
+}
+
+/// |d| as [`force`] computes it, bit for bit. Rest lengths are measured
+/// with it too, so a spring at its rest shape pulls with exactly zero force.
+#[inline(always)]
+pub fn length(d: [f32; 3]) -> f32 {
+    let l2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    l2 * inv_sqrt(l2)
+}
+
+/// The force on end i of a spring [N] from the end-to-end vector `d` [m], the
+/// velocity difference `dv` = v_j − v_i [m/s], rest length [m], stiffness
+/// [N/m] and damping [N·s/m]. Also returns the squared length [m²].
+#[inline(always)]
+pub fn force(d: [f32; 3], dv: [f32; 3], rest: f32, k: f32, c: f32) -> ([f32; 3], f32) {
+    let l2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    let inv = inv_sqrt(l2);
+    let len = l2 * inv;
+    let n = [d[0] * inv, d[1] * inv, d[2] * inv];
+    let rel = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2];
+    let mag = k * (len - rest) + c * rel;
+    ([mag * n[0], mag * n[1], mag * n[2]], l2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inv_sqrt_is_accurate_to_two_tenths_of_a_millionth_over_the_normal_range() {
+        let mut x = f32::MIN_POSITIVE;
+        let mut worst = 0.0f64;
+        while x < 1e30 {
+            let exact = 1.0 / (x as f64).sqrt();
+            worst = worst.max((inv_sqrt(x) as f64 - exact).abs() / exact);
+            x = f32::from_bits(x.to_bits() + 4099);
+        }
+        assert!(worst < 2e-7, "worst relative error {worst:e}");
+        assert_eq!(inv_sqrt(0.0), 0.0);
+        assert_eq!(inv_sqrt(-1.0), 0.0);
+    }
+
+    #[test]
+    fn force_of_a_stretched_spring_pulls_its_ends_together() {
+        let (f, l2) = force([0.0, 2.0, 0.0], [0.0; 3], 1.0, 10.0, 0.0);
+        assert!((l2 - 4.0).abs() < 1e-6);
+        assert!((f[1] - 10.0).abs() < 1e-5 && f[0] == 0.0 && f[2] == 0.0, "{f:?}");
+        let (f, _) = force([0.0; 3], [1.0; 3], 1.0, 10.0, 1.0);
+        assert_eq!(f, [0.0; 3], "a zero-length spring has no direction");
+    }
+}
