@@ -14,6 +14,7 @@ mod check;
 mod init;
 mod interrupt;
 mod picture;
+mod profile_report;
 mod progress;
 mod render;
 mod render_progress;

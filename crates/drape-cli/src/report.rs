@@ -8,6 +8,8 @@ use drape_io::{Format, OutputDir, Scene};
 /// Per-frame facts gathered over a run.
 #[derive(Default)]
 pub struct RunStats {
+    /// Phase times (`--profile`).
+    pub profile: Option<crate::profile_report::RunProfile>,
     colliders: bool,
     marbles: bool,
     intersections: bool,
@@ -35,6 +37,7 @@ pub struct RunStats {
 impl RunStats {
     pub fn new(model: &Model, state: &State, check_intersections: bool) -> RunStats {
         let mut s = RunStats {
+            profile: None,
             colliders: !model.colliders.is_empty(),
             marbles: model.self_collision.is_some(),
             intersections: check_intersections,

@@ -87,7 +87,7 @@ pub fn resume(args: ResumeArgs) -> Result<(), Failure> {
     let run = RunSettings { frames, ..ckpt.run };
     let start = Instant::now();
     let exporter = resumed_exporter(format, Layout::of(&scene.model), scene.timing.fps, ckpt.kept_frames);
-    let mut session = Session { scene: &scene, run, out: &mut out, quiet: args.quiet, interrupt: &interrupt, observer: &mut NoObserver };
+    let mut session = Session { scene: &scene, run, out: &mut out, quiet: args.quiet, interrupt: &interrupt, observer: &mut NoObserver, profile: false };
     let outcome = session.simulate(ckpt.state, ckpt.frame, exporter);
     run::finish(outcome, &scene, run, &mut out, args.quiet, start, ckpt.frame)
 }

@@ -37,6 +37,11 @@ pub struct RunArgs {
     /// are bit-identical whatever the number.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     pub threads: Option<u32>,
+    /// Print where the time went: setup, the fused forces + integration +
+    /// object response, marbles, the guard, output; and each part of a step
+    /// timed apart on the final state.
+    #[arg(long)]
+    pub profile: bool,
     /// Count the pairs of triangles that intersect each other (sharing no
     /// vertex) after every frame, and report them per frame and at the end.
     #[arg(long)]
@@ -98,7 +103,7 @@ pub fn run(args: RunArgs) -> Result<(), Failure> {
     let start = Instant::now();
     let exporter = export::exporter(format, Layout::of(&scene.model), scene.timing.fps);
     let mut film = Film(film);
-    let mut session = Session { scene: &scene, run, out: &mut out, quiet: args.quiet, interrupt: &interrupt, observer: &mut film };
+    let mut session = Session { scene: &scene, run, out: &mut out, quiet: args.quiet, interrupt: &interrupt, observer: &mut film, profile: args.profile };
     let outcome = session.simulate(State::new(&scene.model), 0, exporter);
     finish(outcome, &scene, run, &mut out, args.quiet, start, 0)
 }
@@ -111,6 +116,9 @@ pub fn finish(outcome: anyhow::Result<Outcome>, scene: &drape_io::Scene, run: Ru
         Ok(Outcome::Finished(stats)) => {
             if !quiet {
                 report::summary(scene, run.format, out, &stats, start.elapsed().as_secs_f64(), first);
+            }
+            if let Some(p) = &stats.profile {
+                crate::profile_report::print(p);
             }
             Ok(())
         }

@@ -4,7 +4,9 @@
 
 use crate::interrupt::Interrupt;
 use crate::progress::{FrameStatus, Progress};
+use crate::profile_report::RunProfile;
 use crate::report::RunStats;
+use std::time::Instant;
 use anyhow::anyhow;
 use drape::{Model, Solver, State};
 use drape_io::checkpoint::{CHECKPOINT_FILE_NAME, CheckpointView, RunSettings, fingerprint};
@@ -37,6 +39,8 @@ pub struct Session<'a> {
     pub quiet: bool,
     pub interrupt: &'a Interrupt,
     pub observer: &'a mut dyn FrameObserver,
+    /// Time the phases (`--profile`); the profile ends up in the run's statistics.
+    pub profile: bool,
 }
 
 /// How a session ended, when it did not fail.
@@ -55,6 +59,8 @@ impl Session<'_> {
         let (model, t) = (&scene.model, scene.timing);
         let model_fingerprint = fingerprint(scene);
         let mut solver = Solver::new(model, scene.solver);
+        solver.set_profiling(self.profile);
+        let mut timing = RunProfile::default();
         if at == 0 {
             exporter.frame(self.out, 0, 0.0, &state.positions)?;
             self.observer.frame(&state);
@@ -83,9 +89,14 @@ impl Session<'_> {
                 progress.finish();
                 anyhow!(e)
             })?;
+            let t_stats = Instant::now();
             let detail = stats.frame(frame as u64, model, &state, &report);
+            let t_out = Instant::now();
             exporter.frame(self.out, frame as usize, state.time, &state.positions)?;
+            timing.output += t_out.elapsed();
+            let t_obs = Instant::now();
             self.observer.frame(&state);
+            timing.other += t_obs.elapsed() + (t_out - t_stats);
             progress.frame(&FrameStatus { frame: frame as u64, time: state.time, steps: state.step - first_step, detail });
             let every = run.checkpoint_every;
             let due = every > 0 && (frame % every == 0 || frame == run.frames);
@@ -101,9 +112,21 @@ impl Session<'_> {
             }
         }
         progress.finish();
+        let t_fin = Instant::now();
         exporter.finish(self.out)?;
+        timing.output += t_fin.elapsed();
+        let t_fin = Instant::now();
         self.observer.finish(model)?;
+        timing.other += t_fin.elapsed();
         stats.finish(model, &state);
+        if let Some(p) = solver.profile() {
+            timing.steps = *p;
+            timing.vertices = state.positions.len();
+            timing.fused = solver.settings().integrator == drape::Integrator::SymplecticEuler;
+            let dt = t.frame_dt() / t.substeps.max(1) as f32;
+            timing.parts = drape::profile::parts(model, &state, dt, solver.settings().collision_passes, 50);
+            stats.profile = Some(timing);
+        }
         Ok(Outcome::Finished(stats))
     }
 }

@@ -121,3 +121,26 @@ fn help_explains_every_option() {
         assert!(top.contains(cmd), "{top}");
     }
 }
+
+#[test]
+fn profile_accounts_for_every_step_and_the_phases_add_up() {
+    let dir = scratch("profile");
+    let o = drape(&dir, &["run", "pinned-middle", "--frames", "2", "--out", "p", "-q", "--profile", "--threads", "1"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout).to_string();
+    // pinned-middle: 80 steps a frame on a 32 × 32 grid (see scenes/pinned-middle.toml), 2 frames.
+    let header = text.lines().next().unwrap_or_default();
+    assert!(header.starts_with("profile of 160 steps of 1024 vertices on 1 thread(s)"), "{text}");
+    let mut share = 0.0;
+    for phase in ["setup", "forces + integration + object response (fused)", "marbles", "blow-up guard", "output"] {
+        let line = text.lines().find(|l| l.trim_start().starts_with(phase)).unwrap_or_else(|| panic!("no {phase} line: {text}"));
+        let cols: Vec<&str> = line.split_whitespace().collect();
+        let pct: f64 = cols[cols.len() - 2].trim_end_matches('%').parse().unwrap();
+        share += pct;
+        if phase.starts_with("forces") || phase == "marbles" {
+            assert!(pct > 0.0, "{phase} takes time: {line}");
+        }
+    }
+    assert!((90.0..=100.5).contains(&share), "the listed phases are nearly all of it: {share}%\n{text}");
+    assert!(text.contains("parts run apart on the final state"), "{text}");
+}

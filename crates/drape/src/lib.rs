@@ -27,6 +27,7 @@ pub mod integrate;
 pub mod intersect;
 pub mod model;
 pub mod parallel;
+pub mod profile;
 mod simd;
 pub mod self_collision;
 pub mod solver;

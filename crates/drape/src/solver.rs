@@ -8,6 +8,7 @@ use crate::integrate::{self, Integrator, IntegratorScratch};
 use crate::error::ThreadsError;
 use crate::model::Model;
 use crate::parallel::Pool;
+use crate::profile::{Laps, Profile};
 use crate::self_collision::{self, MarbleStats};
 use crate::state::State;
 use glam::Vec3;
@@ -59,6 +60,8 @@ pub struct Solver {
     start: Vec<Vec3>,
     marbles: self_collision::Workspace,
     pool: Pool,
+    /// Phase times, when profiling is on.
+    profile: Option<Profile>,
 }
 
 impl Solver {
@@ -70,7 +73,18 @@ impl Solver {
             start: vec![Vec3::ZERO; n],
             marbles: self_collision::Workspace::default(),
             pool: Pool::default(),
+            profile: None,
         }
+    }
+
+    /// Starts (from zero) or stops timing the phases of every step.
+    pub fn set_profiling(&mut self, on: bool) {
+        self.profile = on.then(Profile::default);
+    }
+
+    /// The phase times of the steps since profiling was turned on.
+    pub fn profile(&self) -> Option<&Profile> {
+        self.profile.as_ref()
     }
 
     /// Runs this solver's parallel loops on `threads` worker threads of its
@@ -120,38 +134,61 @@ impl Solver {
         }
         let t0 = state.time;
         let passes = self.settings.collision_passes;
-        let adv = integrate::advance(self.settings.integrator, model, state, dt, self.settings.max_stretch, &mut self.integrator, &mut self.start, passes);
+        let profiling = self.profile.is_some();
+        let mut profile = self.profile.take().unwrap_or_default();
+        let mut laps = Laps::new(profiling);
+        let adv = integrate::advance_timed(
+            self.settings.integrator,
+            model,
+            state,
+            dt,
+            self.settings.max_stretch,
+            &mut self.integrator,
+            &mut self.start,
+            passes,
+            &mut laps,
+            &mut profile,
+        );
         let t1 = t0 + dt as f64;
         let mut report = StepReport { contacts: adv.contacts, ..StepReport::default() };
         if let Some(settings) = &model.self_collision {
             report.marbles = self_collision::respond(model, settings, &self.start, state, dt, &mut self.marbles);
+            laps.lap(&mut profile.marbles);
             if report.marbles.moved > 0 && !model.colliders.is_empty() {
                 // Backing up must not leave a vertex inside an object.
                 let again = collide::respond(model, &self.start, state, t0, t1, passes);
                 report.contacts.still_inside = again.still_inside;
+                laps.lap(&mut profile.object_collisions);
             }
         }
         state.time = t1;
         let step = state.step;
         state.step += 1;
-        match adv.checked {
+        let guarded = match adv.checked {
             // The fused step checked every new value and every spring of the
             // start-of-step positions on the way, for free: what is left is
             // to find the culprit when it found one, and to look again at
             // values the marbles moved afterwards.
-            Some(c) => {
+            Some(c) => (|| {
                 if c.overstretched_at_start {
                     self.check_stretch(model, &self.start, step.saturating_sub(1), t0)?;
                 }
                 if c.non_finite || report.marbles.moved > 0 {
                     self.check_finite(state, step)?;
                 }
-            }
+                Ok(())
+            })(),
             // Runaway stretch persists, so it is enough to look every few
             // steps (and at the end of every frame); non-finite values are
             // looked for after every step.
-            None => self.guard(model, state, step, step % STRETCH_CHECK_INTERVAL == 0)?,
+            None => self.guard(model, state, step, step % STRETCH_CHECK_INTERVAL == 0),
+        };
+        laps.lap(&mut profile.guard);
+        if profiling {
+            profile.steps += 1;
+            self.profile = Some(profile);
         }
+        guarded?;
         Ok(report)
     }
 

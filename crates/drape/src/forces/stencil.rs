@@ -71,12 +71,6 @@ impl Ring {
     }
 }
 
-#[inline(always)]
-fn lane(s: &[f32], at: usize) -> &Lane {
-    // Callers stay within the padding of a row, or inside a padded parameter row.
-    s[at..at + LANES].first_chunk::<LANES>().expect("stencil loads stay inside the padded buffers")
-}
-
 crate::simd::multiversion! {
     /// Computes the forces on the rows `band` of the cloth and hands every
     /// vertex's total force to `store`, whose outputs `out` start at global vertex `start`.
@@ -140,31 +134,43 @@ fn deinterleave(src: &[f32], a: &mut [f32], b: &mut [f32], c: &mut [f32]) {
 /// when one is longer than √`stretch2` times its rest length.
 #[inline(always)]
 fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, state: &[Vec<f32>; 6], force: &mut [[Vec<f32>; 3]; 6], stretch2: f32) -> bool {
-    let ri = r as isize;
+    let (ri, w) = (r as isize, ring.width);
     let a0 = ring.row(ri);
     // Buffer index of the neighbour of column 0 for each forward offset.
     let (down, down2) = (ring.row(ri + 1), ring.row(ri + 2));
     let b0 = [a0 + 1, a0 + 2, down - 1, down, down + 1, down2];
+    let here = blocks6(state, a0, w);
+    let params = r * w..(r + 1) * w;
     let mut over = false;
     for (o, (b0, out)) in b0.into_iter().zip(force.iter_mut()).enumerate() {
-        for col in (0..ring.width).step_by(LANES) {
-            let p = r * ring.width + col;
-            let params = [lane(&st.rest[o], p), lane(&st.stiffness[o], p), lane(&st.damping[o], p)];
-            over |= spring_block(state, a0 + col, b0 + col, params, out, stretch2);
+        let there = blocks6(state, b0, w);
+        let p = [&st.rest[o][params.clone()], &st.stiffness[o][params.clone()], &st.damping[o][params.clone()]].map(|s| s.as_chunks::<LANES>().0);
+        let [ox, oy, oz] = out;
+        let mut out = [&mut ox[a0..a0 + w], &mut oy[a0..a0 + w], &mut oz[a0..a0 + w]].map(|s| s.as_chunks_mut::<LANES>().0);
+        for b in 0..w / LANES {
+            over |= spring_block(&here, &there, &p, &mut out, b, stretch2);
         }
     }
     over
 }
 
-/// Forces of the springs from buffer index a.. to b..:
-/// [`spring_law::force`] lane by lane, written at a.. of `out`. True when a
-/// spring (rest length > 0: not a missing one) has l² > `stretch2`·l₀² or a
-/// length that is not finite.
+/// The blocks of `w` floats from buffer index `at` of each of the six state arrays.
+#[inline(always)]
+fn blocks6(s: &[Vec<f32>; 6], at: usize, w: usize) -> [&[Lane]; 6] {
+    std::array::from_fn(|q| s[q][at..at + w].as_chunks::<LANES>().0)
+}
+
+/// Forces of the springs of block `b` from `i` to `j` (position x, y, z and
+/// velocity x, y, z blocks), with rest length, stiffness and damping `p`:
+/// [`spring_law::force`] lane by lane, written to block `b` of `out`. True
+/// when a spring (rest length > 0: not a missing one) has l² > `stretch2`·l₀²
+/// or a length that is not finite.
 #[inline(always)]
 #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a <= b)` is also true for NaN, on purpose
-fn spring_block(s: &[Vec<f32>; 6], a: usize, b: usize, [rest, k, c]: [&Lane; 3], out: &mut [Vec<f32>; 3], stretch2: f32) -> bool {
-    let [xi, yi, zi, ui, vi, wi] = std::array::from_fn(|q| lane(&s[q], a));
-    let [xj, yj, zj, uj, vj, wj] = std::array::from_fn(|q| lane(&s[q], b));
+fn spring_block(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p: &[&[Lane]; 3], out: &mut [&mut [Lane]; 3], b: usize, stretch2: f32) -> bool {
+    let [xi, yi, zi, ui, vi, wi] = i.map(|s| &s[b]);
+    let [xj, yj, zj, uj, vj, wj] = j.map(|s| &s[b]);
+    let [rest, k, c] = p.map(|s| &s[b]);
     let mut f = [[0.0f32; LANES]; 3];
     let mut over = false;
     for l in 0..LANES {
@@ -174,8 +180,8 @@ fn spring_block(s: &[Vec<f32>; 6], a: usize, b: usize, [rest, k, c]: [&Lane; 3],
         (f[0][l], f[1][l], f[2][l]) = (fl[0], fl[1], fl[2]);
         over |= !(l2 <= stretch2 * rest[l] * rest[l]) & (rest[l] != 0.0);
     }
-    for (comp, out) in f.iter().zip(out.iter_mut()) {
-        out[a..a + LANES].copy_from_slice(comp);
+    for (comp, out) in f.into_iter().zip(out.iter_mut()) {
+        out[b] = comp;
     }
     over
 }
@@ -184,46 +190,57 @@ fn spring_block(s: &[Vec<f32>; 6], a: usize, b: usize, [rest, k, c]: [&Lane; 3],
 #[inline(always)]
 fn finish_row<S: Store>(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, sc: &mut BandScratch, store: &S, out: (&mut [S::A], &mut [S::B], usize)) {
     let (oa, ob, start) = out;
-    let ri = r as isize;
+    let (ri, w) = (r as isize, ring.width);
     let (up2, up, here) = (ring.row(ri - 2), ring.row(ri - 1), ring.row(ri));
     // Backward springs, most distant first (offsets 2nx, nx+1, nx, nx−1, 2, 1):
     // the buffer index, for column 0, of the vertex each starts from.
     let back = [up2, up - 1, up, up + 1, here - 2, here - 1];
+    let f = &sc.force;
+    let backward: [[&[Lane]; 3]; 6] = std::array::from_fn(|k| {
+        let o = 5 - k;
+        std::array::from_fn(|c| f[o][c][back[k]..back[k] + w].as_chunks::<LANES>().0)
+    });
+    let forward: [[&[Lane]; 3]; 6] = std::array::from_fn(|o| std::array::from_fn(|c| f[o][c][here..here + w].as_chunks::<LANES>().0));
+    let [xs, ys, zs, us, vs, ws] = blocks6(&sc.state, here, w);
     let model = ctx.model;
-    for col in (0..ring.width).step_by(LANES) {
-        let spring = sum_block(&sc.force, back, here, col);
-        let a = here + col;
-        let xs = [lane(&sc.state[0], a), lane(&sc.state[1], a), lane(&sc.state[2], a)];
-        let vs = [lane(&sc.state[3], a), lane(&sc.state[4], a), lane(&sc.state[5], a)];
+    for b in 0..w / LANES {
+        let spring = sum_block(&backward, &forward, b);
+        let (x, v) = ([&xs[b], &ys[b], &zs[b]], [&us[b], &vs[b], &ws[b]]);
+        let col = b * LANES;
         let g0 = st.base as usize + r * ring.nx + col;
         let valid = (ring.nx - col).min(LANES);
         // Masses of the block; padding lanes get zeros (no force, no motion).
-        let (mut m, mut w) = ([0.0f32; LANES], [0.0f32; LANES]);
-        m[..valid].copy_from_slice(&model.mass[g0..g0 + valid]);
-        w[..valid].copy_from_slice(&model.inv_mass[g0..g0 + valid]);
-        let f = ctx.total_lanes(g0, 0..valid, &spring, vs, &m);
-        store.lanes(oa, ob, &mut sc.tally, start, g0, 0..valid, &f, xs, vs, &w);
+        let (m, iw) = match (model.mass[g0..].first_chunk::<LANES>(), model.inv_mass[g0..].first_chunk::<LANES>()) {
+            (Some(m), Some(iw)) if valid == LANES => (*m, *iw),
+            _ => {
+                let (mut m, mut iw) = ([0.0f32; LANES], [0.0f32; LANES]);
+                m[..valid].copy_from_slice(&model.mass[g0..g0 + valid]);
+                iw[..valid].copy_from_slice(&model.inv_mass[g0..g0 + valid]);
+                (m, iw)
+            }
+        };
+        let f = ctx.total_lanes(g0, 0..valid, &spring, v, &m);
+        store.lanes(oa, ob, &mut sc.tally, start, g0, 0..valid, &f, x, v, &iw);
     }
 }
 
-/// The total spring force on the block at column `col` of the row at buffer
-/// index `here`, in the gather's order.
+/// The total spring force on block `b` of a row, in the gather's order:
+/// minus the backward springs' forces seen from their other ends (most
+/// distant first), then the forward springs' (nearest first).
 #[inline(always)]
-fn sum_block(force: &[[Vec<f32>; 3]; 6], back: [usize; 6], here: usize, col: usize) -> [Lane; 3] {
+fn sum_block(backward: &[[&[Lane]; 3]; 6], forward: &[[&[Lane]; 3]; 6], b: usize) -> [Lane; 3] {
     let mut acc = [[0.0f32; LANES]; 3];
-    // Minus the force seen from the other end...
-    for (o, b) in (0..6).rev().zip(back) {
+    for o in backward {
         for c in 0..3 {
-            let f = lane(&force[o][c], b + col);
+            let f = &o[c][b];
             for l in 0..LANES {
                 acc[c][l] += -f[l];
             }
         }
     }
-    // ...then forward springs, nearest first.
-    for of in force {
+    for o in forward {
         for c in 0..3 {
-            let f = lane(&of[c], here + col);
+            let f = &o[c][b];
             for l in 0..LANES {
                 acc[c][l] += f[l];
             }

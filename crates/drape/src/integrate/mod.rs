@@ -11,6 +11,7 @@ mod symplectic_euler;
 use crate::collide::{self, ContactStats, StepContacts};
 use crate::forces::{self, ForceScratch};
 use crate::model::Model;
+use crate::profile::{Laps, Profile};
 use crate::state::State;
 use glam::Vec3;
 
@@ -115,6 +116,23 @@ pub struct Checked {
 /// and checks finiteness and stretch (limit `max_stretch`) on the way.
 #[allow(clippy::too_many_arguments)]
 pub fn advance(integrator: Integrator, model: &Model, state: &mut State, dt: f32, max_stretch: f32, s: &mut IntegratorScratch, start: &mut Vec<Vec3>, passes: u32) -> Advanced {
+    advance_timed(integrator, model, state, dt, max_stretch, s, start, passes, &mut Laps::new(false), &mut Profile::default())
+}
+
+/// [`advance`], adding the time of its phases to `profile` when `laps` runs.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn advance_timed(
+    integrator: Integrator,
+    model: &Model,
+    state: &mut State,
+    dt: f32,
+    max_stretch: f32,
+    s: &mut IntegratorScratch,
+    start: &mut Vec<Vec3>,
+    passes: u32,
+    laps: &mut Laps,
+    profile: &mut Profile,
+) -> Advanced {
     let t0 = state.time;
     let t1 = t0 + dt as f64;
     // Pinned velocities over the step are known in advance; the dashpots of
@@ -125,9 +143,11 @@ pub fn advance(integrator: Integrator, model: &Model, state: &mut State, dt: f32
     let fused = match integrator {
         Integrator::SymplecticEuler => {
             let contacts = StepContacts::new(model, t0, t1, passes);
+            laps.lap(&mut profile.setup);
             Some(symplectic_euler::step(model, state, dt, max_stretch, s, start, contacts.as_ref()))
         }
         other => {
+            laps.lap(&mut profile.setup);
             start.copy_from_slice(&state.positions);
             match other {
                 Integrator::ExplicitEuler => explicit_euler::step(model, state, dt, s),
@@ -144,12 +164,17 @@ pub fn advance(integrator: Integrator, model: &Model, state: &mut State, dt: f32
         pins_finite &= p.is_finite();
     }
     s.pins = targets;
+    laps.lap(&mut profile.forces_and_integration);
     match fused {
         Some(t) => Advanced {
             contacts: t.contacts,
             checked: Some(Checked { non_finite: t.non_finite || !pins_finite, overstretched_at_start: t.overstretched }),
         },
-        None => Advanced { contacts: collide::respond(model, start, state, t0, t1, passes), checked: None },
+        None => {
+            let contacts = collide::respond(model, start, state, t0, t1, passes);
+            laps.lap(&mut profile.object_collisions);
+            Advanced { contacts, checked: None }
+        }
     }
 }
 

@@ -1,0 +1,106 @@
+//! Where the time of a run's steps goes, phase by phase (opt-in:
+//! [`crate::Solver::set_profiling`]), and the cost of each part of a step
+//! measured on its own ([`parts`]), since the symplectic Euler step fuses
+//! forces, integration and the cloth–object response into one pass.
+
+use crate::integrate::{Integrator, IntegratorScratch};
+use crate::model::Model;
+use crate::state::State;
+use crate::{collide, forces};
+use glam::Vec3;
+use std::time::{Duration, Instant};
+
+/// Time spent per phase of the steps taken while profiling was on.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Profile {
+    /// Steps profiled.
+    pub steps: u64,
+    /// Pin targets and collider poses for the step.
+    pub setup: Duration,
+    /// Spring, gravity, drag and wind forces and the integration; with
+    /// symplectic Euler also the cloth–object response, fused into the same pass.
+    pub forces_and_integration: Duration,
+    /// The cloth–object response, when it runs as a pass of its own (the
+    /// integrators other than symplectic Euler, and after the marbles moved vertices).
+    pub object_collisions: Duration,
+    /// Cloth–cloth marbles: neighbour search and response.
+    pub marbles: Duration,
+    /// The blow-up guard's own passes (most checks ride along in the fused step).
+    pub guard: Duration,
+}
+
+impl Profile {
+    /// The sum of the phases.
+    pub fn total(&self) -> Duration {
+        self.setup + self.forces_and_integration + self.object_collisions + self.marbles + self.guard
+    }
+}
+
+/// Adds the time since the last lap to a phase.
+pub(crate) struct Laps(Option<Instant>);
+
+impl Laps {
+    pub fn new(on: bool) -> Laps {
+        Laps(on.then(Instant::now))
+    }
+    #[inline]
+    pub fn lap(&mut self, phase: &mut Duration) {
+        if let Some(t) = &mut self.0 {
+            let now = Instant::now();
+            *phase += now - *t;
+            *t = now;
+        }
+    }
+}
+
+/// Median time of one evaluation of each part of a step, run apart.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Parts {
+    /// All forces on every vertex (springs through the stencil or the gather).
+    pub forces: Duration,
+    /// v += a·dt, x += v·dt over all vertices, given the forces.
+    pub integration: Duration,
+    /// The cloth–object response of all vertices (one step's worth of passes).
+    pub object_collisions: Duration,
+}
+
+/// Measures [`Parts`] on `state` (not changed): `reps` evaluations of each, the median.
+pub fn parts(model: &Model, state: &State, dt: f32, collision_passes: u32, reps: usize) -> Parts {
+    let n = state.positions.len();
+    let mut scratch = IntegratorScratch::new(n, Integrator::SymplecticEuler);
+    let mut force = vec![Vec3::ZERO; n];
+    let forces = median(reps, || forces::compute(model, &state.positions, &state.velocities, &mut scratch.forces, &mut force));
+    let (mut x, mut v) = (state.positions.clone(), state.velocities.clone());
+    let integration = median(reps, || {
+        for (((x, v), f), w) in x.iter_mut().zip(v.iter_mut()).zip(&force).zip(&model.inv_mass) {
+            *v += *f * *w * dt;
+            *x += *v * dt;
+        }
+    });
+    // Each repetition starts from the state advanced without the response.
+    let mut moved = state.clone();
+    for (((x, v), f), w) in moved.positions.iter_mut().zip(moved.velocities.iter_mut()).zip(&force).zip(&model.inv_mass) {
+        *v += *f * *w * dt;
+        *x += *v * dt;
+    }
+    let mut work = moved.clone();
+    let object_collisions = median(reps, || {
+        work.positions.copy_from_slice(&moved.positions);
+        work.velocities.copy_from_slice(&moved.velocities);
+        collide::respond(model, &state.positions, &mut work, state.time, state.time + dt as f64, collision_passes);
+    });
+    std::hint::black_box((&x, &v, &work));
+    Parts { forces, integration, object_collisions }
+}
+
+fn median(reps: usize, mut f: impl FnMut()) -> Duration {
+    let mut t: Vec<Duration> = (0..reps.max(1))
+        .map(|_| {
+            let s = Instant::now();
+            f();
+            s.elapsed()
+        })
+        .collect();
+    t.sort();
+    t[t.len() / 2]
+}
