@@ -1,6 +1,9 @@
-//! `cargo bench -p drape --bench step`: one solver step of the peer
-//! benchmark scenes at several resolutions, with and without marbles, and the
-//! collision response and self-intersection check alone.
+//! `cargo bench -p drape --bench step`: solver steps of the peer benchmark
+//! scenes at several resolutions, with and without marbles, and the
+//! collision response and self-intersection check alone. Steps are timed in
+//! batches of [`BATCH`] through `Solver::steps`, as `drape run` steps a frame
+//! (one hand-off to the worker threads per batch); the counter is
+//! vertex-steps, so divan's throughput is vertex-substeps per second.
 
 #[path = "common/peer_scenes.rs"]
 mod peer_scenes;
@@ -13,14 +16,15 @@ fn main() {
     divan::main();
 }
 
+/// Steps per timed iteration.
+const BATCH: u32 = 10;
+
 /// A solver and a state of scene `scene`, advanced `warm` steps so the cloth is in contact.
 fn setup(scene: u32, n: u32, marbles: Marbles, warm: u32) -> (Model, State, Solver) {
     let model = peer_scenes::model(scene, n, marbles);
     let mut state = State::new(&model);
     let mut solver = Solver::new(&model, SolverSettings::default());
-    for _ in 0..warm {
-        solver.step(&model, &mut state, peer_scenes::dt(n)).expect("stable");
-    }
+    solver.steps(&model, &mut state, peer_scenes::dt(n), warm).expect("stable");
     (model, state, solver)
 }
 
@@ -28,21 +32,21 @@ fn setup(scene: u32, n: u32, marbles: Marbles, warm: u32) -> (Model, State, Solv
 fn scene1_step(b: Bencher, n: u32) {
     let (model, mut state, mut solver) = setup(1, n, Marbles::Off, 200);
     let dt = peer_scenes::dt(n);
-    b.counter(divan::counter::ItemsCount::new(n * n)).bench_local(|| solver.step(&model, &mut state, dt).expect("stable"));
+    b.counter(divan::counter::ItemsCount::new(n * n * BATCH)).bench_local(|| solver.steps(&model, &mut state, dt, BATCH).expect("stable"));
 }
 
 #[divan::bench(args = [32, 64, 128, 256, 512], sample_count = 10)]
 fn scene2_step_back_up(b: Bencher, n: u32) {
     let (model, mut state, mut solver) = setup(2, n, Marbles::BackUp, 200);
     let dt = peer_scenes::dt(n);
-    b.counter(divan::counter::ItemsCount::new(n * n)).bench_local(|| solver.step(&model, &mut state, dt).expect("stable"));
+    b.counter(divan::counter::ItemsCount::new(n * n * BATCH)).bench_local(|| solver.steps(&model, &mut state, dt, BATCH).expect("stable"));
 }
 
 #[divan::bench(args = [64, 128, 256], sample_count = 10)]
 fn scene2_step_separate(b: Bencher, n: u32) {
     let (model, mut state, mut solver) = setup(2, n, Marbles::Separate, 200);
     let dt = peer_scenes::dt(n);
-    b.counter(divan::counter::ItemsCount::new(n * n)).bench_local(|| solver.step(&model, &mut state, dt).expect("stable"));
+    b.counter(divan::counter::ItemsCount::new(n * n * BATCH)).bench_local(|| solver.steps(&model, &mut state, dt, BATCH).expect("stable"));
 }
 
 /// The cloth–object response alone, on a cloth lying on the sphere.

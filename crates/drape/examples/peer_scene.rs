@@ -40,7 +40,7 @@ fn main() {
     while left > 0 {
         let count = left.min(100);
         let r = solver.steps(&model, &mut state, dt, count as u32).expect("the benchmark is stable");
-        max_overlaps = max_overlaps.max(r.marbles.remaining_pairs);
+        max_overlaps = max_overlaps.max(r.marbles.most_remaining_pairs);
         left -= count;
     }
     let wall = t0.elapsed().as_secs_f64();

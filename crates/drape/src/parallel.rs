@@ -75,19 +75,63 @@ impl Pool {
     /// over and sleeps until it is done, which costs tens of microseconds a
     /// loop, as much as a whole step of a small cloth. Already on a worker,
     /// or without the `parallel` feature, `f` simply runs.
+    ///
+    /// While `f` runs, the other workers do not go to sleep between its
+    /// parallel loops: they spin, taking any work that appears. A sleeping
+    /// worker takes tens of microseconds to wake, long enough for the caller
+    /// to do its share and the sleeper's too, so a step of a small cloth
+    /// would run on one thread.
     pub fn run<R: Send>(&self, f: impl FnOnce() -> R + Send) -> R {
         #[cfg(feature = "parallel")]
         {
             if let Some(p) = &self.pool {
-                return p.install(f);
+                return p.install(|| with_spinning_helpers(f));
             }
             if rayon::current_thread_index().is_none() {
                 // `scope` runs its body on a worker of the global pool.
-                return rayon::scope(|_| f());
+                return rayon::scope(|_| with_spinning_helpers(f));
             }
         }
         f()
     }
+}
+
+/// Runs `f` on this worker while the pool's other workers spin, executing
+/// whatever work `f`'s parallel loops put up for stealing, until `f` is done.
+#[cfg(feature = "parallel")]
+fn with_spinning_helpers<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let helpers = rayon::current_num_threads().saturating_sub(1);
+    if helpers == 0 {
+        return f();
+    }
+    let owner = rayon::current_thread_index();
+    let done = AtomicBool::new(false);
+    /// Sets `done` however `f` ends, so no helper spins on after a panic.
+    struct Done<'a>(&'a AtomicBool);
+    impl Drop for Done<'_> {
+        fn drop(&mut self) {
+            self.0.store(true, Ordering::Release);
+        }
+    }
+    rayon::in_place_scope(|s| {
+        for _ in 0..helpers {
+            s.spawn(|_| {
+                // The owner may pick its own helper up while it waits for
+                // stolen work: it must not spin on what only it can end.
+                if rayon::current_thread_index() == owner {
+                    return;
+                }
+                while !done.load(Ordering::Acquire) {
+                    if rayon::yield_now() != Some(rayon::Yield::Executed) {
+                        std::hint::spin_loop();
+                    }
+                }
+            });
+        }
+        let _done = Done(&done);
+        f()
+    })
 }
 
 /// Threads the parallel loops use (1 without the `parallel` feature).

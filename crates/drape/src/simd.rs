@@ -4,7 +4,9 @@
 //! vectorises. [`multiversion!`] makes copies of a kernel compiled with
 //! AVX-512F and with AVX2 enabled and picks one at run time, so the kernel
 //! uses 16 or 8 lanes per instruction where it can. The kernels use only IEEE
-//! add, sub, mul, div and sqrt and fuse nothing, so every copy gives the same bits.
+//! add, sub, mul, div and sqrt and fuse nothing, so every copy gives the same
+//! bits. (Fused multiply–adds were tried in the spring law: they save a fifth
+//! of its operations but gave no measurable speed, so they are not used.)
 
 /// `multiversion!(fn name<G: Bound>(args) -> R => body)` defines `name`,
 /// which calls the `#[inline(always)]` function `body` through a copy
@@ -38,3 +40,157 @@ macro_rules! multiversion {
 }
 
 pub(crate) use multiversion;
+
+/// Splits x0 y0 z0 x1 y1 z1 … into `x`, `y`, `z` (as many as `x` holds; `src`
+/// holds three times that). Whole blocks of 16 go through AVX-512 shuffles
+/// when the processor has them, the rest one by one: the same values either way.
+#[inline(always)]
+pub(crate) fn deinterleave3(src: &[f32], x: &mut [f32], y: &mut [f32], z: &mut [f32]) {
+    let n = x.len().min(y.len()).min(z.len()).min(src.len() / 3);
+    #[allow(unused_mut)]
+    let mut done = 0;
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the processor supports AVX-512F, checked just above.
+        done = unsafe { avx512::deinterleave3(&src[..3 * n], &mut x[..n], &mut y[..n], &mut z[..n]) };
+    }
+    for i in done..n {
+        (x[i], y[i], z[i]) = (src[3 * i], src[3 * i + 1], src[3 * i + 2]);
+    }
+}
+
+/// The inverse of [`deinterleave3`] for one block of 16: writes x0 y0 z0 … x15 y15 z15.
+#[inline(always)]
+pub(crate) fn interleave3(x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], out: &mut [f32; 48]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the processor supports AVX-512F, checked just above.
+        unsafe { avx512::interleave3(x, y, z, out) };
+        return;
+    }
+    for l in 0..16 {
+        (out[3 * l], out[3 * l + 1], out[3 * l + 2]) = (x[l], y[l], z[l]);
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx512 {
+    use std::arch::x86_64::*;
+
+    /// Index vectors for `_mm512_permutex2var_ps`: 0–15 pick from the first
+    /// source, 16–31 from the second.
+    /// Deinterleave, first step: component `c` of vertices 0..=10 (from the
+    /// first 32 floats); second step: keep those, add the rest from the third 16.
+    const fn gather_ab(c: usize) -> [i32; 16] {
+        let mut idx = [0i32; 16];
+        let mut l = 0;
+        while l < 16 {
+            let e = 3 * l + c;
+            idx[l] = if e < 32 { e as i32 } else { 0 };
+            l += 1;
+        }
+        idx
+    }
+    const fn gather_c(c: usize) -> [i32; 16] {
+        let mut idx = [0i32; 16];
+        let mut l = 0;
+        while l < 16 {
+            let e = 3 * l + c;
+            idx[l] = if e < 32 { l as i32 } else { (16 + e - 32) as i32 };
+            l += 1;
+        }
+        idx
+    }
+    /// Interleave, output vector k: x and y elements first, then z.
+    const fn scatter_xy(k: usize) -> [i32; 16] {
+        let mut idx = [0i32; 16];
+        let mut i = 0;
+        while i < 16 {
+            let e = 16 * k + i;
+            let (v, c) = (e / 3, e % 3);
+            idx[i] = match c {
+                0 => v as i32,
+                1 => (16 + v) as i32,
+                _ => 0,
+            };
+            i += 1;
+        }
+        idx
+    }
+    const fn scatter_z(k: usize) -> [i32; 16] {
+        let mut idx = [0i32; 16];
+        let mut i = 0;
+        while i < 16 {
+            let e = 16 * k + i;
+            let (v, c) = (e / 3, e % 3);
+            idx[i] = if c == 2 { (16 + v) as i32 } else { i as i32 };
+            i += 1;
+        }
+        idx
+    }
+    const AB: [[i32; 16]; 3] = [gather_ab(0), gather_ab(1), gather_ab(2)];
+    const C: [[i32; 16]; 3] = [gather_c(0), gather_c(1), gather_c(2)];
+    const XY: [[i32; 16]; 3] = [scatter_xy(0), scatter_xy(1), scatter_xy(2)];
+    const Z: [[i32; 16]; 3] = [scatter_z(0), scatter_z(1), scatter_z(2)];
+
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    fn index(i: &[i32; 16]) -> __m512i {
+        // SAFETY: reads 64 bytes from a 64-byte array.
+        unsafe { _mm512_loadu_si512(i.as_ptr().cast()) }
+    }
+
+    /// Whole blocks of 16 of [`super::deinterleave3`]; returns how many vertices it did.
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    pub(super) fn deinterleave3(src: &[f32], x: &mut [f32], y: &mut [f32], z: &mut [f32]) -> usize {
+        let blocks = x.len() / 16;
+        let (ab, c) = ([index(&AB[0]), index(&AB[1]), index(&AB[2])], [index(&C[0]), index(&C[1]), index(&C[2])]);
+        for (k, s) in src.chunks_exact(48).take(blocks).enumerate() {
+            // SAFETY: `s` holds 48 floats, each output 16 from 16·k (k < blocks = len / 16).
+            unsafe {
+                let (a, b, cc) = (_mm512_loadu_ps(s.as_ptr()), _mm512_loadu_ps(s.as_ptr().add(16)), _mm512_loadu_ps(s.as_ptr().add(32)));
+                for (q, out) in [&mut *x, &mut *y, &mut *z].into_iter().enumerate() {
+                    let t = _mm512_permutex2var_ps(a, ab[q], b);
+                    _mm512_storeu_ps(out.as_mut_ptr().add(16 * k), _mm512_permutex2var_ps(t, c[q], cc));
+                }
+            }
+        }
+        16 * blocks
+    }
+
+    /// [`super::interleave3`].
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    pub(super) fn interleave3(x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], out: &mut [f32; 48]) {
+        // SAFETY: 16-float loads from 16-float arrays; stores at 0, 16, 32 of 48 floats.
+        unsafe {
+            let (xv, yv, zv) = (_mm512_loadu_ps(x.as_ptr()), _mm512_loadu_ps(y.as_ptr()), _mm512_loadu_ps(z.as_ptr()));
+            for k in 0..3 {
+                let t = _mm512_permutex2var_ps(xv, index(&XY[k]), yv);
+                _mm512_storeu_ps(out.as_mut_ptr().add(16 * k), _mm512_permutex2var_ps(t, index(&Z[k]), zv));
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn interleave_and_deinterleave_are_inverse_and_exact() {
+        for n in [0usize, 5, 16, 37, 64] {
+            let src: Vec<f32> = (0..3 * n).map(|i| i as f32 * 1.5 - 7.0).collect();
+            let (mut x, mut y, mut z) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+            super::deinterleave3(&src, &mut x, &mut y, &mut z);
+            for i in 0..n {
+                assert_eq!((x[i], y[i], z[i]), (src[3 * i], src[3 * i + 1], src[3 * i + 2]), "n {n}, vertex {i}");
+            }
+            for b in 0..n / 16 {
+                let mut out = [0.0f32; 48];
+                let r = 16 * b..16 * b + 16;
+                super::interleave3(x[r.clone()].try_into().unwrap(), y[r.clone()].try_into().unwrap(), z[r].try_into().unwrap(), &mut out);
+                assert_eq!(&out[..], &src[48 * b..48 * b + 48], "n {n}, block {b}");
+            }
+        }
+    }
+}

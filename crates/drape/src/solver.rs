@@ -137,12 +137,16 @@ impl Solver {
         let profiling = self.profile.is_some();
         let mut profile = self.profile.take().unwrap_or_default();
         let mut laps = Laps::new(profiling);
+        // Runaway stretch persists, so it is enough to look every few steps
+        // (and at the end of every frame); non-finite values are looked for
+        // after every step.
+        let stretch_due = state.step.is_multiple_of(STRETCH_CHECK_INTERVAL);
         let adv = integrate::advance_timed(
             self.settings.integrator,
             model,
             state,
             dt,
-            self.settings.max_stretch,
+            stretch_due.then_some(self.settings.max_stretch),
             &mut self.integrator,
             &mut self.start,
             passes,
@@ -165,10 +169,10 @@ impl Solver {
         let step = state.step;
         state.step += 1;
         let guarded = match adv.checked {
-            // The fused step checked every new value and every spring of the
-            // start-of-step positions on the way, for free: what is left is
-            // to find the culprit when it found one, and to look again at
-            // values the marbles moved afterwards.
+            // The fused step checked every new value (and, when due, every
+            // spring of the start-of-step positions) on the way, nearly for
+            // free: what is left is to find the culprit when it found one,
+            // and to look again at values the marbles moved afterwards.
             Some(c) => (|| {
                 if c.overstretched_at_start {
                     self.check_stretch(model, &self.start, step.saturating_sub(1), t0)?;
@@ -178,10 +182,7 @@ impl Solver {
                 }
                 Ok(())
             })(),
-            // Runaway stretch persists, so it is enough to look every few
-            // steps (and at the end of every frame); non-finite values are
-            // looked for after every step.
-            None => self.guard(model, state, step, step % STRETCH_CHECK_INTERVAL == 0),
+            None => self.guard(model, state, step, stretch_due),
         };
         laps.lap(&mut profile.guard);
         if profiling {

@@ -51,28 +51,28 @@ pub fn compute(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScratch
 pub fn compute_with(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScratch, out: &mut [Vec3], path: SpringPath) {
     // `()` is zero-sized: this vector allocates nothing.
     let mut none = vec![(); out.len()];
-    run(model, x, v, f32::INFINITY, scratch, path, &ForceStore, out, &mut none);
+    run(model, x, v, None, scratch, path, &ForceStore, out, &mut none);
 }
 
 /// One fused symplectic Euler step: each vertex's new position and velocity
 /// [m, m/s] go to `x_out`, `v_out` as soon as its force is known, after the
 /// cloth–object response of `contacts` (the colliders posed for this step).
-/// Also checks the new values are finite and no spring of `x` is longer
-/// than `max_stretch` times its rest length.
+/// Also checks the new values are finite and, given `max_stretch`, that no
+/// spring of `x` is longer than that many times its rest length.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn symplectic_step(
     model: &Model,
     x: &[Vec3],
     v: &[Vec3],
     dt: f32,
-    max_stretch: f32,
+    max_stretch: Option<f32>,
     contacts: Option<&StepContacts>,
     scratch: &mut ForceScratch,
     x_out: &mut [Vec3],
     v_out: &mut [Vec3],
 ) -> Tally {
     let store = SymplecticStore { dt, inv_mass: &model.inv_mass, contacts };
-    run(model, x, v, max_stretch * max_stretch, scratch, SpringPath::Auto, &store, x_out, v_out)
+    run(model, x, v, max_stretch.map(|m| m * m), scratch, SpringPath::Auto, &store, x_out, v_out)
 }
 
 /// What a force evaluation found besides the forces, gathered over its work items.
@@ -101,8 +101,9 @@ pub(crate) struct Context<'a> {
     pub x: &'a [Vec3],
     pub v: &'a [Vec3],
     triangle_force: Option<&'a [Vec3]>,
-    /// (Stretch limit)²: a spring with l² > this · l₀² is reported as overstretched.
-    pub stretch2: f32,
+    /// (Stretch limit)², when springs are to be checked: a spring with
+    /// l² > this · l₀² is reported as overstretched.
+    pub stretch2: Option<f32>,
 }
 
 impl Context<'_> {
@@ -152,12 +153,14 @@ impl Context<'_> {
 }
 
 /// Rows per band of an `ny`-row grid: about two bands per thread.
+/// (One band per thread balances badly when the contacts crowd into one
+/// band; four per thread pay too much for the halo rows. Measured at 128².)
 fn band_rows(ny: usize) -> usize {
     ny.div_ceil(2 * parallel::threads()).max(1)
 }
 
 #[allow(clippy::too_many_arguments)]
-fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], stretch2: f32, scratch: &mut ForceScratch, path: SpringPath, store: &S, a: &mut [S::A], b: &mut [S::B]) -> Tally {
+fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], stretch2: Option<f32>, scratch: &mut ForceScratch, path: SpringPath, store: &S, a: &mut [S::A], b: &mut [S::B]) -> Tally {
     let fp = &model.forces;
     let aero = fp.aero_coefficient > 0.0 && fp.air_density > 0.0;
     if aero {
@@ -193,6 +196,21 @@ fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], stretch2: f32, scratch: 
     stats
 }
 
+crate::simd::multiversion! {
+    /// The gather for the vertices from `first` whose outputs are `ca`, `cb`.
+    fn gather_chunk<S: Store>(ctx: &Context, store: &S, first: usize, ca: &mut [S::A], cb: &mut [S::B], acc: &mut Tally) => gather_chunk_body
+}
+
+#[inline(always)]
+fn gather_chunk_body<S: Store>(ctx: &Context, store: &S, first: usize, ca: &mut [S::A], cb: &mut [S::B], acc: &mut Tally) {
+    for i in first..first + ca.len() {
+        let (spring, longest2) = springs::gather(&ctx.model.gather, ctx.x, ctx.v, i);
+        acc.overstretched |= ctx.stretch2.is_some_and(|s2| longest2 > s2);
+        let f = ctx.total(i, spring);
+        store.one(ca, cb, acc, first, i, f, ctx.x[i], ctx.v[i]);
+    }
+}
+
 /// The general gather for the vertices whose outputs are `a`, `b`, from global vertex `start`.
 fn gather_range<S: Store>(ctx: &Context, store: &S, a: &mut [S::A], b: &mut [S::B], start: usize) -> Tally {
     // At most MAX_CHUNKS work items of at least CHUNK vertices, each with its statistics.
@@ -200,15 +218,7 @@ fn gather_range<S: Store>(ctx: &Context, store: &S, a: &mut [S::A], b: &mut [S::
     let chunk = a.len().div_ceil(MAX_CHUNKS).max(CHUNK);
     let mut parts = [Tally::default(); MAX_CHUNKS];
     let chunks = a.len().div_ceil(chunk);
-    parallel::for_each_chunk2_with(a, b, chunk, &mut parts[..chunks], |k, ca, cb, acc| {
-        let first = start + k * chunk;
-        for i in first..first + ca.len() {
-            let (spring, longest2) = springs::gather(&ctx.model.gather, ctx.x, ctx.v, i);
-            acc.overstretched |= longest2 > ctx.stretch2;
-            let f = ctx.total(i, spring);
-            store.one(ca, cb, acc, first, i, f, ctx.x[i], ctx.v[i]);
-        }
-    });
+    parallel::for_each_chunk2_with(a, b, chunk, &mut parts[..chunks], |k, ca, cb, acc| gather_chunk(ctx, store, start + k * chunk, ca, cb, acc));
     let mut stats = Tally::default();
     for p in &parts[..chunks] {
         stats.add(p);

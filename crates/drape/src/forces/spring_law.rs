@@ -5,8 +5,8 @@
 //! reciprocal length comes from [`inv_sqrt`], which uses only IEEE
 //! multiplications, subtractions and integer bit operations: no square root
 //! and no division, the two slowest vector instructions (on AVX-512 they
-//! cost more than the rest of the spring together). It gives the same bits
-//! at every vector width and on every processor.
+//! cost more than the rest of the spring together). It fuses nothing, so it
+//! gives the same bits at every vector width and on every processor.
 
 /// 1/√x for x > 0, and 0 for x ≤ 0 (a spring of zero length has no direction).
 /// A guess from the exponent bits, then three Newton steps
@@ -16,17 +16,23 @@
 pub fn inv_sqrt(x: f32) -> f32 {
     let h = 0.5 * x;
     let mut y = f32::from_bits(0x5f37_5a86u32.wrapping_sub(x.to_bits() >> 1));
-    y = y * (1.5 - h * y * y);
-    y = y * (1.5 - h * y * y);
-    y = y * (1.5 - h * y * y);
+    for _ in 0..3 {
+        y *= 1.5 - h * y * y;
+    }
     if x > 0.0 { y } else { 0.0 }
+}
+
+/// |d|², as [`force`] computes it.
+#[inline(always)]
+pub fn length_squared(d: [f32; 3]) -> f32 {
+    d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
 }
 
 /// |d| as [`force`] computes it, bit for bit. Rest lengths are measured
 /// with it too, so a spring at its rest shape pulls with exactly zero force.
 #[inline(always)]
 pub fn length(d: [f32; 3]) -> f32 {
-    let l2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    let l2 = length_squared(d);
     l2 * inv_sqrt(l2)
 }
 
@@ -35,7 +41,7 @@ pub fn length(d: [f32; 3]) -> f32 {
 /// [N/m] and damping [N·s/m]. Also returns the squared length [m²].
 #[inline(always)]
 pub fn force(d: [f32; 3], dv: [f32; 3], rest: f32, k: f32, c: f32) -> ([f32; 3], f32) {
-    let l2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    let l2 = length_squared(d);
     let inv = inv_sqrt(l2);
     let len = l2 * inv;
     let n = [d[0] * inv, d[1] * inv, d[2] * inv];

@@ -116,39 +116,39 @@ fn load_row(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, state: &mut 
     let g = st.base as usize + r * ring.nx;
     let cells = g..g + ring.nx;
     let (x, v) = (&ctx.x[cells.clone()], &ctx.v[cells]);
-    deinterleave(bytemuck::cast_slice(x), &mut px[at..at + ring.nx], &mut py[at..at + ring.nx], &mut pz[at..at + ring.nx]);
-    deinterleave(bytemuck::cast_slice(v), &mut vx[at..at + ring.nx], &mut vy[at..at + ring.nx], &mut vz[at..at + ring.nx]);
-}
-
-/// Splits x0 y0 z0 x1 y1 z1 ... into three arrays.
-#[inline(always)]
-fn deinterleave(src: &[f32], a: &mut [f32], b: &mut [f32], c: &mut [f32]) {
-    for (((t, a), b), c) in src.chunks_exact(3).zip(a.iter_mut()).zip(b.iter_mut()).zip(c.iter_mut()) {
-        *a = t[0];
-        *b = t[1];
-        *c = t[2];
-    }
+    crate::simd::deinterleave3(bytemuck::cast_slice(x), &mut px[at..at + ring.nx], &mut py[at..at + ring.nx], &mut pz[at..at + ring.nx]);
+    crate::simd::deinterleave3(bytemuck::cast_slice(v), &mut vx[at..at + ring.nx], &mut vy[at..at + ring.nx], &mut vz[at..at + ring.nx]);
 }
 
 /// Forces of the springs from row `r` to their six forward neighbours; true
-/// when one is longer than √`stretch2` times its rest length.
+/// when `stretch2` is given and one is longer than √`stretch2` times its rest length.
 #[inline(always)]
-fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, state: &[Vec<f32>; 6], force: &mut [[Vec<f32>; 3]; 6], stretch2: f32) -> bool {
+fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, state: &[Vec<f32>; 6], force: &mut [[Vec<f32>; 3]; 6], stretch2: Option<f32>) -> bool {
     let (ri, w) = (r as isize, ring.width);
     let a0 = ring.row(ri);
     // Buffer index of the neighbour of column 0 for each forward offset.
     let (down, down2) = (ring.row(ri + 1), ring.row(ri + 2));
     let b0 = [a0 + 1, a0 + 2, down - 1, down, down + 1, down2];
     let here = blocks6(state, a0, w);
-    let params = r * w..(r + 1) * w;
+    let (blocks, params) = (w / LANES, r * w..(r + 1) * w);
     let mut over = false;
     for (o, (b0, out)) in b0.into_iter().zip(force.iter_mut()).enumerate() {
         let there = blocks6(state, b0, w);
         let p = [&st.rest[o][params.clone()], &st.stiffness[o][params.clone()], &st.damping[o][params.clone()]].map(|s| s.as_chunks::<LANES>().0);
         let [ox, oy, oz] = out;
         let mut out = [&mut ox[a0..a0 + w], &mut oy[a0..a0 + w], &mut oz[a0..a0 + w]].map(|s| s.as_chunks_mut::<LANES>().0);
-        for b in 0..w / LANES {
-            over |= spring_block(&here, &there, &p, &mut out, b, stretch2);
+        // Two copies of the loop, so the one without the check does no extra work.
+        match stretch2 {
+            Some(s2) => {
+                for b in 0..blocks {
+                    over |= spring_block::<true>(&here, &there, &p, &mut out, b, s2);
+                }
+            }
+            None => {
+                for b in 0..blocks {
+                    spring_block::<false>(&here, &there, &p, &mut out, b, 0.0);
+                }
+            }
         }
     }
     over
@@ -163,11 +163,11 @@ fn blocks6(s: &[Vec<f32>; 6], at: usize, w: usize) -> [&[Lane]; 6] {
 /// Forces of the springs of block `b` from `i` to `j` (position x, y, z and
 /// velocity x, y, z blocks), with rest length, stiffness and damping `p`:
 /// [`spring_law::force`] lane by lane, written to block `b` of `out`. True
-/// when a spring (rest length > 0: not a missing one) has l² > `stretch2`·l₀²
-/// or a length that is not finite.
+/// when `CHECK` and a spring (rest length > 0: not a missing one) has
+/// l² > `stretch2`·l₀² or a length that is not finite.
 #[inline(always)]
 #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a <= b)` is also true for NaN, on purpose
-fn spring_block(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p: &[&[Lane]; 3], out: &mut [&mut [Lane]; 3], b: usize, stretch2: f32) -> bool {
+fn spring_block<const CHECK: bool>(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p: &[&[Lane]; 3], out: &mut [&mut [Lane]; 3], b: usize, stretch2: f32) -> bool {
     let [xi, yi, zi, ui, vi, wi] = i.map(|s| &s[b]);
     let [xj, yj, zj, uj, vj, wj] = j.map(|s| &s[b]);
     let [rest, k, c] = p.map(|s| &s[b]);
@@ -178,7 +178,9 @@ fn spring_block(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p: &[&[Lane]; 3], out: &mut 
         let dv = [uj[l] - ui[l], vj[l] - vi[l], wj[l] - wi[l]];
         let (fl, l2) = spring_law::force(d, dv, rest[l], k[l], c[l]);
         (f[0][l], f[1][l], f[2][l]) = (fl[0], fl[1], fl[2]);
-        over |= !(l2 <= stretch2 * rest[l] * rest[l]) & (rest[l] != 0.0);
+        if CHECK {
+            over |= !(l2 <= stretch2 * rest[l] * rest[l]) & (rest[l] != 0.0);
+        }
     }
     for (comp, out) in f.into_iter().zip(out.iter_mut()) {
         out[b] = comp;

@@ -120,9 +120,5 @@ impl Store for SymplecticStore<'_> {
 fn interleave(lanes: &[Lane; 3], out: &mut [Vec3]) {
     let flat: &mut [f32] = bytemuck::cast_slice_mut(out);
     let flat = flat.first_chunk_mut::<{ 3 * LANES }>().expect("16 vectors are 48 floats");
-    for l in 0..LANES {
-        flat[3 * l] = lanes[0][l];
-        flat[3 * l + 1] = lanes[1][l];
-        flat[3 * l + 2] = lanes[2][l];
-    }
+    crate::simd::interleave3(&lanes[0], &lanes[1], &lanes[2], flat);
 }

@@ -102,7 +102,7 @@ pub struct Checked {
     /// A new position or velocity (of a free vertex, before pins are set) is not finite.
     pub non_finite: bool,
     /// A spring of the start-of-step positions is longer than the stretch
-    /// limit, or has a length that is not finite.
+    /// limit, or has a length that is not finite (looked for when a limit was given).
     pub overstretched_at_start: bool,
 }
 
@@ -113,9 +113,9 @@ pub struct Checked {
 /// `start` receives the start-of-step positions. Then the cloth–object
 /// response (`passes` sweeps) moves free vertices out of colliders; the
 /// symplectic Euler step does that for each vertex as soon as it is advanced,
-/// and checks finiteness and stretch (limit `max_stretch`) on the way.
+/// and checks finiteness on the way, and stretch against `max_stretch` when given.
 #[allow(clippy::too_many_arguments)]
-pub fn advance(integrator: Integrator, model: &Model, state: &mut State, dt: f32, max_stretch: f32, s: &mut IntegratorScratch, start: &mut Vec<Vec3>, passes: u32) -> Advanced {
+pub fn advance(integrator: Integrator, model: &Model, state: &mut State, dt: f32, max_stretch: Option<f32>, s: &mut IntegratorScratch, start: &mut Vec<Vec3>, passes: u32) -> Advanced {
     advance_timed(integrator, model, state, dt, max_stretch, s, start, passes, &mut Laps::new(false), &mut Profile::default())
 }
 
@@ -126,7 +126,7 @@ pub(crate) fn advance_timed(
     model: &Model,
     state: &mut State,
     dt: f32,
-    max_stretch: f32,
+    max_stretch: Option<f32>,
     s: &mut IntegratorScratch,
     start: &mut Vec<Vec3>,
     passes: u32,

@@ -10,10 +10,10 @@ use glam::Vec3;
 /// velocity buffer, then swapped in, so `start` ends up holding the
 /// start-of-step positions without a copy. The cloth–object response of
 /// `contacts` is applied to each free vertex as it is advanced. The tally
-/// also says whether a new value is not finite, or a spring of the old
-/// positions is longer than `max_stretch` times its rest length.
+/// also says whether a new value is not finite, or (given `max_stretch`) a
+/// spring of the old positions is longer than that many times its rest length.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn step(model: &Model, state: &mut State, dt: f32, max_stretch: f32, s: &mut IntegratorScratch, start: &mut Vec<Vec3>, contacts: Option<&StepContacts>) -> Tally {
+pub(crate) fn step(model: &Model, state: &mut State, dt: f32, max_stretch: Option<f32>, s: &mut IntegratorScratch, start: &mut Vec<Vec3>, contacts: Option<&StepContacts>) -> Tally {
     let n = state.positions.len();
     start.resize(n, Vec3::ZERO);
     s.v_next.resize(n, Vec3::ZERO);

@@ -51,10 +51,11 @@ impl Springs {
     pub fn first_overstretched(&self, positions: &[Vec3], limit: f32) -> Option<usize> {
         let l2 = limit * limit;
         (0..self.len()).find(|&s| {
-            let d = positions[self.a[s] as usize] - positions[self.b[s] as usize];
+            let d = positions[self.b[s] as usize] - positions[self.a[s] as usize];
             let r = self.rest[s];
-            // `!(a <= b)` also catches NaN.
-            !(d.length_squared() <= l2 * r * r)
+            // `!(a <= b)` also catches NaN. The length as the force law (and
+            // the fused step's check) measures it.
+            !(crate::forces::spring_law::length_squared(d.to_array()) <= l2 * r * r)
         })
     }
 

@@ -74,6 +74,9 @@ pub struct MarbleStats {
     /// Overlapping pairs left after the response (0 for the back-up response
     /// when the step started without overlap).
     pub remaining_pairs: u32,
+    /// The most pairs left after any one step of a merged report (a frame):
+    /// the frame's worst [`Self::remaining_pairs`].
+    pub most_remaining_pairs: u32,
     /// Refinement passes of the back-up, or sweeps of `separate`, used.
     pub passes: u32,
     /// Vertices the back-up sent all the way to their start because its
@@ -88,6 +91,7 @@ impl MarbleStats {
         self.overlapping_pairs = self.overlapping_pairs.max(later.overlapping_pairs);
         self.moved = self.moved.max(later.moved);
         self.remaining_pairs = later.remaining_pairs;
+        self.most_remaining_pairs = self.most_remaining_pairs.max(later.most_remaining_pairs);
         self.passes = self.passes.max(later.passes);
         self.reverted = self.reverted.max(later.reverted);
         self.rebuilds += later.rebuilds;
@@ -225,5 +229,5 @@ pub fn respond(model: &Model, settings: &MarbleSettings, start: &[Vec3], state: 
     for &v in &ws.moved_list {
         ws.moved[v as usize] = false;
     }
-    MarbleStats { overlapping_pairs: found, moved: ws.moved_list.len() as u32, remaining_pairs: remaining, passes: ws.passes, reverted: ws.reverted, rebuilds }
+    MarbleStats { overlapping_pairs: found, moved: ws.moved_list.len() as u32, remaining_pairs: remaining, most_remaining_pairs: remaining, passes: ws.passes, reverted: ws.reverted, rebuilds }
 }
