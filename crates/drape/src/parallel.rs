@@ -97,7 +97,11 @@ impl Pool {
 }
 
 /// Runs `f` on this worker while the pool's other workers spin, executing
-/// whatever work `f`'s parallel loops put up for stealing, until `f` is done.
+/// whatever work `f`'s parallel loops put up for stealing, until `f` is done
+/// or a helper has found nothing to do for [`HELPER_PATIENCE`]. The patience
+/// also ends the one wait that could last forever: two solvers stepping at
+/// once from two threads, each one's helper spinning on the other's worker,
+/// above the other's unfinished step.
 #[cfg(feature = "parallel")]
 fn with_spinning_helpers<R: Send>(f: impl FnOnce() -> R + Send) -> R {
     use std::sync::atomic::{AtomicBool, Ordering};
@@ -122,9 +126,19 @@ fn with_spinning_helpers<R: Send>(f: impl FnOnce() -> R + Send) -> R {
                 if rayon::current_thread_index() == owner {
                     return;
                 }
+                let mut idle_since = std::time::Instant::now();
+                let mut idle_rounds = 0u32;
                 while !done.load(Ordering::Acquire) {
-                    if rayon::yield_now() != Some(rayon::Yield::Executed) {
-                        std::hint::spin_loop();
+                    if rayon::yield_now() == Some(rayon::Yield::Executed) {
+                        idle_rounds = 0;
+                        continue;
+                    }
+                    std::hint::spin_loop();
+                    idle_rounds += 1;
+                    if idle_rounds == 1 {
+                        idle_since = std::time::Instant::now();
+                    } else if idle_rounds.is_multiple_of(256) && idle_since.elapsed() > HELPER_PATIENCE {
+                        return;
                     }
                 }
             });
@@ -133,6 +147,12 @@ fn with_spinning_helpers<R: Send>(f: impl FnOnce() -> R + Send) -> R {
         f()
     })
 }
+
+/// How long a spinning helper waits for work before it leaves the solver to
+/// rayon's usual sleeping and waking: longer than the serial part of any
+/// step of a mid-sized cloth, short enough not to matter when it does not help.
+#[cfg(feature = "parallel")]
+const HELPER_PATIENCE: std::time::Duration = std::time::Duration::from_millis(2);
 
 /// Threads the parallel loops use (1 without the `parallel` feature).
 pub fn threads() -> usize {
