@@ -124,7 +124,7 @@ impl Session<'_> {
             timing.vertices = state.positions.len();
             timing.fused = solver.settings().integrator == drape::Integrator::SymplecticEuler;
             let dt = t.frame_dt() / t.substeps.max(1) as f32;
-            timing.parts = drape::profile::parts(model, &state, dt, solver.settings().collision_passes, 50);
+            timing.parts = solver.time_parts(model, &state, dt, 50);
             stats.profile = Some(timing);
         }
         Ok(Outcome::Finished(stats))

@@ -64,7 +64,9 @@ pub struct Parts {
     pub object_collisions: Duration,
 }
 
-/// Measures [`Parts`] on `state` (not changed): `reps` evaluations of each, the median.
+/// Measures [`Parts`] on `state` (not changed): `reps` evaluations of each,
+/// the median. Call it on a worker thread ([`crate::Solver::time_parts`]
+/// does), or each parallel loop's hand-off to the workers is timed too.
 pub fn parts(model: &Model, state: &State, dt: f32, collision_passes: u32, reps: usize) -> Parts {
     let n = state.positions.len();
     let mut scratch = IntegratorScratch::new(n, Integrator::SymplecticEuler);

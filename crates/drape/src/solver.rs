@@ -87,6 +87,12 @@ impl Solver {
         self.profile.as_ref()
     }
 
+    /// [`crate::profile::parts`] on this solver's worker threads, as its steps run.
+    pub fn time_parts(&self, model: &Model, state: &State, dt: f32, reps: usize) -> crate::profile::Parts {
+        let passes = self.settings.collision_passes;
+        self.pool.run(|| crate::profile::parts(model, state, dt, passes, reps))
+    }
+
     /// Runs this solver's parallel loops on `threads` worker threads of its
     /// own instead of rayon's global pool (by default one per core). Results
     /// are the same bits for every thread count.
