@@ -79,59 +79,48 @@ mod avx512 {
 
     /// Index vectors for `_mm512_permutex2var_ps`: 0–15 pick from the first
     /// source, 16–31 from the second.
-    /// Deinterleave, first step: component `c` of vertices 0..=10 (from the
-    /// first 32 floats); second step: keep those, add the rest from the third 16.
-    const fn gather_ab(c: usize) -> [i32; 16] {
+    ///
+    /// Deinterleave, component `c`: step 1 (`second` false) takes the
+    /// component of vertices 0..=10 from the first 32 floats; step 2 keeps
+    /// those lanes and adds the rest from the third 16 floats.
+    const fn gather(c: usize, second: bool) -> [i32; 16] {
         let mut idx = [0i32; 16];
         let mut l = 0;
         while l < 16 {
             let e = 3 * l + c;
-            idx[l] = if e < 32 { e as i32 } else { 0 };
+            idx[l] = match (e < 32, second) {
+                (true, false) => e as i32,
+                (true, true) => l as i32,
+                (false, false) => 0,
+                (false, true) => (16 + e - 32) as i32,
+            };
             l += 1;
         }
         idx
     }
-    const fn gather_c(c: usize) -> [i32; 16] {
-        let mut idx = [0i32; 16];
-        let mut l = 0;
-        while l < 16 {
-            let e = 3 * l + c;
-            idx[l] = if e < 32 { l as i32 } else { (16 + e - 32) as i32 };
-            l += 1;
-        }
-        idx
-    }
-    /// Interleave, output vector k: x and y elements first, then z.
-    const fn scatter_xy(k: usize) -> [i32; 16] {
+    /// Interleave, output vector k: step 1 (`z` false) places the x and y
+    /// elements, step 2 keeps those and adds the z ones.
+    const fn scatter(k: usize, z: bool) -> [i32; 16] {
         let mut idx = [0i32; 16];
         let mut i = 0;
         while i < 16 {
             let e = 16 * k + i;
             let (v, c) = (e / 3, e % 3);
-            idx[i] = match c {
-                0 => v as i32,
-                1 => (16 + v) as i32,
+            idx[i] = match (c, z) {
+                (0, false) => v as i32,
+                (1, false) => (16 + v) as i32,
+                (2, true) => (16 + v) as i32,
+                (_, true) => i as i32,
                 _ => 0,
             };
             i += 1;
         }
         idx
     }
-    const fn scatter_z(k: usize) -> [i32; 16] {
-        let mut idx = [0i32; 16];
-        let mut i = 0;
-        while i < 16 {
-            let e = 16 * k + i;
-            let (v, c) = (e / 3, e % 3);
-            idx[i] = if c == 2 { (16 + v) as i32 } else { i as i32 };
-            i += 1;
-        }
-        idx
-    }
-    const AB: [[i32; 16]; 3] = [gather_ab(0), gather_ab(1), gather_ab(2)];
-    const C: [[i32; 16]; 3] = [gather_c(0), gather_c(1), gather_c(2)];
-    const XY: [[i32; 16]; 3] = [scatter_xy(0), scatter_xy(1), scatter_xy(2)];
-    const Z: [[i32; 16]; 3] = [scatter_z(0), scatter_z(1), scatter_z(2)];
+    const AB: [[i32; 16]; 3] = [gather(0, false), gather(1, false), gather(2, false)];
+    const C: [[i32; 16]; 3] = [gather(0, true), gather(1, true), gather(2, true)];
+    const XY: [[i32; 16]; 3] = [scatter(0, false), scatter(1, false), scatter(2, false)];
+    const Z: [[i32; 16]; 3] = [scatter(0, true), scatter(1, true), scatter(2, true)];
 
     #[inline]
     #[target_feature(enable = "avx512f")]
