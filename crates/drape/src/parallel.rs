@@ -17,6 +17,22 @@ pub fn for_each_chunk<T: Send>(out: &mut [T], chunk: usize, f: impl Fn(usize, &m
     }
 }
 
+/// Calls `f(k, &mut items[k])` for every item (work items of uneven sizes
+/// that the caller has cut).
+pub fn for_each_item<T: Send>(items: &mut [T], f: impl Fn(usize, &mut T) + Sync + Send) {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        if items.len() > 1 {
+            items.par_iter_mut().enumerate().for_each(|(k, t)| f(k, t));
+            return;
+        }
+    }
+    for (k, t) in items.iter_mut().enumerate() {
+        f(k, t);
+    }
+}
+
 /// Like [`for_each_chunk`] over two equally long outputs cut at the same
 /// places, also handing chunk `k` the scratch item `scratch[k]`
 /// (which must have one item per chunk).

@@ -43,6 +43,7 @@
 
 mod backup;
 mod candidates;
+mod counting_sort;
 mod exemption;
 mod separate;
 mod settings;

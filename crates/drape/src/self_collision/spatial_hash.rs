@@ -5,10 +5,11 @@
 //! diameter 2r) enlarged by a guard of 2⁻¹⁰, so that two points whose computed
 //! distance is below d always lie in the same or in neighbouring cells, even
 //! after rounding. Each cell hashes to one of a power-of-two number of buckets
-//! (at least twice the point count); a counting sort lays the point indices
-//! out bucket by bucket in flat arrays, and a bucket's entries are then
-//! ordered by cell and index, so each occupied cell is one contiguous run —
-//! no allocation per cell, no hash map, cost linear in the number of points.
+//! (at least twice the point count); a parallel counting sort
+//! ([`super::counting_sort`]) lays the point indices out bucket by bucket in
+//! flat arrays, with a bucket's entries ordered by cell and index, so each
+//! occupied cell is one contiguous run — no allocation per cell, no hash
+//! map, cost linear in the number of points.
 //!
 //! The all-pairs search walks the runs: pairs within a run, then pairs with
 //! the 13 neighbouring cells that come after it (a half stencil, so every pair
@@ -56,6 +57,8 @@ pub struct SpatialHash {
     cells: Vec<[i32; 3]>,
     /// Packed cell of each point ([`pack`]).
     keys: Vec<u64>,
+    /// Bucket of each point.
+    bucket_of: Vec<u32>,
     /// `starts[b]..starts[b + 1]` is bucket b's range in `entries`.
     starts: Vec<u32>,
     /// Point indices, bucket by bucket, by cell key then index within a bucket.
@@ -102,40 +105,23 @@ impl SpatialHash {
         self.shift = 64 - buckets.trailing_zeros();
         let inv = self.inv_cell;
         // `as i32` saturates (and maps NaN to 0), which keeps the hash total.
-        self.cells.clear();
-        self.cells.extend(points.iter().map(|p| [p.x, p.y, p.z].map(|x| (x as f64 * inv).floor() as i32)));
-        self.keys.clear();
-        self.keys.extend(self.cells.iter().map(|&c| pack(c)));
-        self.starts.clear();
-        self.starts.resize(buckets + 1, 0);
-        for &k in &self.keys {
-            self.starts[bucket(k, self.shift) + 1] += 1;
-        }
-        for b in 0..buckets {
-            self.starts[b + 1] += self.starts[b];
-        }
-        self.entries.clear();
-        self.entries.resize(n, 0);
-        // Scatter with a moving cursor per bucket: `starts[b]` advances to the
-        // end of bucket b, then the ranges are restored by shifting back.
-        for (i, &k) in self.keys.iter().enumerate() {
-            let b = bucket(k, self.shift);
-            self.entries[self.starts[b] as usize] = i as u32;
-            self.starts[b] += 1;
-        }
-        for b in (1..=buckets).rev() {
-            self.starts[b] = self.starts[b - 1];
-        }
-        self.starts[0] = 0;
-        // Entries are ascending within a bucket; a stable sort by key makes
-        // each cell one run and keeps indices ascending within it.
-        for b in 0..buckets {
-            let (lo, hi) = (self.starts[b] as usize, self.starts[b + 1] as usize);
-            if hi - lo > 1 {
-                let keys = &self.keys;
-                self.entries[lo..hi].sort_by_key(|&e| keys[e as usize]);
+        self.cells.resize(n, [0; 3]);
+        parallel::for_each_chunk(&mut self.cells, CHUNK, |first, cells| {
+            for (c, p) in cells.iter_mut().zip(&points[first..]) {
+                *c = [p.x, p.y, p.z].map(|x| (x as f64 * inv).floor() as i32);
             }
-        }
+        });
+        self.keys.resize(n, 0);
+        self.bucket_of.resize(n, 0);
+        let (cells, shift) = (&self.cells, self.shift);
+        let mut units = vec![(); n.div_ceil(CHUNK)];
+        parallel::for_each_chunk2_with(&mut self.keys, &mut self.bucket_of, CHUNK, &mut units, |k, keys, buckets, _| {
+            for ((key, b), c) in keys.iter_mut().zip(buckets.iter_mut()).zip(&cells[k * CHUNK..]) {
+                *key = pack(*c);
+                *b = bucket(*key, shift) as u32;
+            }
+        });
+        super::counting_sort::sort(&self.bucket_of, &self.keys, buckets, &mut self.starts, &mut self.entries);
         self.slot.clear();
         self.slot.resize(n, 0);
         for (k, &i) in self.entries.iter().enumerate() {
