@@ -69,3 +69,14 @@ fn self_intersection_check(b: Bencher, n: u32) {
     let (model, state, _) = setup(2, n, Marbles::Off, 3000);
     b.counter(divan::counter::ItemsCount::new(model.triangles.len())).bench_local(|| intersect::count_self_intersections(&state.positions, &model.triangles));
 }
+
+/// Building the marbles' spatial hash (the parallel counting sort) over the
+/// cloth of scene 2 after 200 steps, for a reach of 1.5 grid spacings.
+#[divan::bench(args = [128, 512], sample_count = 20)]
+fn spatial_hash_build(b: Bencher, n: u32) {
+    let (_, state, _) = setup(2, n, Marbles::Off, 200);
+    let reach = 1.5 / (n - 1) as f32;
+    let mut hash = self_collision::spatial_hash::SpatialHash::default();
+    // On a worker of the pool, as the solver's steps run.
+    b.counter(divan::counter::ItemsCount::new(n * n)).bench_local(|| drape::parallel::Pool::default().run(|| hash.build(&state.positions, reach)));
+}
