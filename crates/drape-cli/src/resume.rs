@@ -35,6 +35,7 @@ pub struct ResumeArgs {
 }
 
 pub fn resume(args: ResumeArgs) -> Result<(), Failure> {
+    crate::run::start_threads(args.threads)?;
     let path = args.dir.join(CHECKPOINT_FILE_NAME);
     let label = path.display().to_string();
     let bytes = std::fs::read(&path).map_err(|e| match e.kind() {
@@ -68,9 +69,6 @@ pub fn resume(args: ResumeArgs) -> Result<(), Failure> {
     let kept = if format == Format::Glb { ckpt.frame as usize + 1 } else { 0 };
     if ckpt.kept_frames.len() != kept || ckpt.kept_frames.iter().any(|f| f.len() != scene.model.vertex_count()) {
         return Err(Failure::Input(anyhow!("{label}: invalid: it keeps {} frames for {} output at frame {}", ckpt.kept_frames.len(), format.name(), ckpt.frame)));
-    }
-    if let Some(n) = args.threads {
-        rayon::ThreadPoolBuilder::new().num_threads(n as usize).build_global().context("cannot start the worker threads").map_err(Failure::Input)?;
     }
     let interrupt = Interrupt::install().context("cannot install the Ctrl-C handler").map_err(Failure::Run)?;
     let mut out = OutputDir::prepare(&args.dir).map_err(Failure::input)?;

@@ -68,7 +68,18 @@ pub struct RunArgs {
     pub picture: crate::picture::PictureArgs,
 }
 
+/// Sizes rayon's global pool for `--threads`. First thing of a command:
+/// building a scene may already use the pool (the marbles' exemption search
+/// hashes the cloth), and a pool once started cannot be resized.
+pub fn start_threads(threads: Option<u32>) -> Result<(), Failure> {
+    if let Some(n) = threads {
+        rayon::ThreadPoolBuilder::new().num_threads(n as usize).build_global().context("cannot start the worker threads").map_err(Failure::Input)?;
+    }
+    Ok(())
+}
+
 pub fn run(args: RunArgs) -> Result<(), Failure> {
+    start_threads(args.threads)?;
     let plan = scene_arg::plan(&args.scene).map_err(Failure::Input)?;
     let frames = args.frames.unwrap_or(plan.timing.frames);
     let format = args.format.unwrap_or(plan.format);
@@ -79,9 +90,6 @@ pub fn run(args: RunArgs) -> Result<(), Failure> {
     budget::check(estimate, frames, format, &dir, args.force).map_err(Failure::Input)?;
     let mut scene = plan.build().map_err(Failure::input)?;
     scene.timing.frames = frames;
-    if let Some(n) = args.threads {
-        rayon::ThreadPoolBuilder::new().num_threads(n as usize).build_global().context("cannot start the worker threads").map_err(Failure::Input)?;
-    }
     let film = crate::run_film::RunFilm::prepare(args.render.as_deref(), &args.picture, &scene, args.quiet).map_err(Failure::Input)?;
     if dir.join(CHECKPOINT_FILE_NAME).exists() && !args.force {
         return Err(Failure::Input(anyhow!(

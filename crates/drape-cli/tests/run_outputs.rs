@@ -144,3 +144,16 @@ fn profile_accounts_for_every_step_and_the_phases_add_up() {
     assert!((90.0..=100.5).contains(&share), "the listed phases are nearly all of it: {share}%\n{text}");
     assert!(text.contains("parts run apart on the final state"), "{text}");
 }
+
+/// Regression: `--threads` failed with "the global thread pool has already
+/// been initialized" once building a scene with marbles used the pool (the
+/// parallel counting sort of the exemption search); the pool is now sized first.
+#[test]
+fn threads_option_is_applied_before_a_scene_build_that_uses_the_pool() {
+    let dir = scratch("threads-before-build");
+    let o = drape(&dir, &["run", "pinned-middle", "--frames", "2", "--threads", "2", "--checkpoint-every", "1", "--out", "m", "-q"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = drape(&dir, &["resume", "m", "--frames", "3", "--threads", "1", "-q"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(dir.join("m/frame_0003.obj").exists());
+}
