@@ -3,6 +3,9 @@
 use drape::profile::{Parts, Profile};
 use std::time::Duration;
 
+/// Evaluations of each part timed apart, of which the median is printed.
+pub const PARTS_REPS: usize = 50;
+
 /// The phase times of a run, gathered by the session.
 #[derive(Debug, Clone, Default)]
 pub struct RunProfile {
@@ -42,7 +45,7 @@ pub fn print(p: &RunProfile) {
     println!("  {:<48} {:>9.3e}", "vertex-steps per second (stepping only)", p.vertices as f64 / per_step);
     let q = &p.parts;
     println!(
-        "  parts run apart on the final state (median of 50): forces {:.1} µs, integration {:.1} µs, object response {:.1} µs",
+        "  parts run apart on the final state (median of {PARTS_REPS}): forces {:.1} µs, integration {:.1} µs, object response {:.1} µs",
         q.forces.as_secs_f64() * 1e6,
         q.integration.as_secs_f64() * 1e6,
         q.object_collisions.as_secs_f64() * 1e6

@@ -124,7 +124,7 @@ impl Session<'_> {
             timing.vertices = state.positions.len();
             timing.fused = solver.settings().integrator == drape::Integrator::SymplecticEuler;
             let dt = t.frame_dt() / t.substeps.max(1) as f32;
-            timing.parts = solver.time_parts(model, &state, dt, 50);
+            timing.parts = solver.time_parts(model, &state, dt, crate::profile_report::PARTS_REPS);
             stats.profile = Some(timing);
         }
         Ok(Outcome::Finished(stats))

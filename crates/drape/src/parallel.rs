@@ -86,17 +86,12 @@ impl Pool {
     }
 
     /// Runs `f` on a worker thread of this pool (or of the global pool, for
-    /// the default), so the parallel loops inside it split work among the
-    /// workers directly: a caller outside the pool otherwise hands each loop
-    /// over and sleeps until it is done, which costs tens of microseconds a
-    /// loop, as much as a whole step of a small cloth. Already on a worker,
-    /// or without the `parallel` feature, `f` simply runs.
-    ///
-    /// While `f` runs, the other workers do not go to sleep between its
-    /// parallel loops: they spin, taking any work that appears. A sleeping
-    /// worker takes tens of microseconds to wake, long enough for the caller
-    /// to do its share and the sleeper's too, so a step of a small cloth
-    /// would run on one thread.
+    /// the default), with the other workers spinning meanwhile
+    /// ([`with_spinning_helpers`]), so the parallel loops inside `f` split
+    /// work among awake workers directly. A caller outside the pool would
+    /// hand each loop over and sleep, and a sleeping worker takes tens of
+    /// microseconds to wake: as long as a whole step of a small cloth.
+    /// Already on a worker, or without the `parallel` feature, `f` simply runs.
     pub fn run<R: Send>(&self, f: impl FnOnce() -> R + Send) -> R {
         #[cfg(feature = "parallel")]
         {

@@ -72,27 +72,27 @@ pub fn parts(model: &Model, state: &State, dt: f32, collision_passes: u32, reps:
     let mut scratch = IntegratorScratch::new(n, Integrator::SymplecticEuler);
     let mut force = vec![Vec3::ZERO; n];
     let forces = median(reps, || forces::compute(model, &state.positions, &state.velocities, &mut scratch.forces, &mut force));
-    let (mut x, mut v) = (state.positions.clone(), state.velocities.clone());
-    let integration = median(reps, || {
-        for (((x, v), f), w) in x.iter_mut().zip(v.iter_mut()).zip(&force).zip(&model.inv_mass) {
-            *v += *f * *w * dt;
-            *x += *v * dt;
-        }
-    });
+    let mut free = state.clone();
+    let integration = median(reps, || kick_drift(model, &force, dt, &mut free));
     // Each repetition starts from the state advanced without the response.
     let mut moved = state.clone();
-    for (((x, v), f), w) in moved.positions.iter_mut().zip(moved.velocities.iter_mut()).zip(&force).zip(&model.inv_mass) {
-        *v += *f * *w * dt;
-        *x += *v * dt;
-    }
+    kick_drift(model, &force, dt, &mut moved);
     let mut work = moved.clone();
     let object_collisions = median(reps, || {
         work.positions.copy_from_slice(&moved.positions);
         work.velocities.copy_from_slice(&moved.velocities);
         collide::respond(model, &state.positions, &mut work, state.time, state.time + dt as f64, collision_passes);
     });
-    std::hint::black_box((&x, &v, &work));
+    std::hint::black_box((&free, &work));
     Parts { forces, integration, object_collisions }
+}
+
+/// v += (f/m)·dt, x += v·dt for every vertex, given the forces.
+fn kick_drift(model: &Model, force: &[Vec3], dt: f32, s: &mut State) {
+    for (((x, v), f), w) in s.positions.iter_mut().zip(s.velocities.iter_mut()).zip(force).zip(&model.inv_mass) {
+        *v += *f * *w * dt;
+        *x += *v * dt;
+    }
 }
 
 fn median(reps: usize, mut f: impl FnMut()) -> Duration {

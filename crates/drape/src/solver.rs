@@ -175,19 +175,7 @@ impl Solver {
         let step = state.step;
         state.step += 1;
         let guarded = match adv.checked {
-            // The fused step checked every new value (and, when due, every
-            // spring of the start-of-step positions) on the way, nearly for
-            // free: what is left is to find the culprit when it found one,
-            // and to look again at values the marbles moved afterwards.
-            Some(c) => (|| {
-                if c.overstretched_at_start {
-                    self.check_stretch(model, &self.start, step.saturating_sub(1), t0)?;
-                }
-                if c.non_finite || report.marbles.moved > 0 {
-                    self.check_finite(state, step)?;
-                }
-                Ok(())
-            })(),
+            Some(c) => self.guard_after_fused(model, state, c, report.marbles.moved > 0, step, t0),
             None => self.guard(model, state, step, stretch_due),
         };
         laps.lap(&mut profile.guard);
@@ -197,6 +185,20 @@ impl Solver {
         }
         guarded?;
         Ok(report)
+    }
+
+    /// The guard after a fused step, which checked every new value (and,
+    /// when due, every spring of the start-of-step positions, at `t0`) on the
+    /// way, nearly for free: what is left is to find the culprit when it
+    /// found one, and to look again at values the marbles `moved` afterwards.
+    fn guard_after_fused(&self, model: &Model, state: &State, c: integrate::Checked, moved: bool, step: u64, t0: f64) -> Result<(), StepError> {
+        if c.overstretched_at_start {
+            self.check_stretch(model, &self.start, step.saturating_sub(1), t0)?;
+        }
+        if c.non_finite || moved {
+            self.check_finite(state, step)?;
+        }
+        Ok(())
     }
 
     /// The blow-up guard: every value finite, no spring past the stretch limit.

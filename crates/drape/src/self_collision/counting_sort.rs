@@ -21,10 +21,19 @@ const PART: usize = 8192;
 /// At most 2^SUPER_BITS super-buckets.
 const SUPER_BITS: u32 = 8;
 
+/// Buffers [`sort`] reuses between calls.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct SortScratch {
+    /// Pass 1: points per (part, super-bucket).
+    counts: Vec<u32>,
+    /// The indices after pass 1, super-bucket by super-bucket.
+    moved: Vec<u32>,
+}
+
 /// Sorts the indices 0..n (n = `bucket.len()` = `key.len()`) by
 /// (`bucket[i]`, `key[i]`, i) into `entries`, with `starts[b]..starts[b + 1]`
 /// the range of bucket b. `buckets` is a power of two above every `bucket[i]`.
-pub(crate) fn sort(bucket: &[u32], key: &[u64], buckets: usize, starts: &mut Vec<u32>, entries: &mut Vec<u32>) {
+pub(crate) fn sort(bucket: &[u32], key: &[u64], buckets: usize, scratch: &mut SortScratch, starts: &mut Vec<u32>, entries: &mut Vec<u32>) {
     let n = bucket.len();
     debug_assert!(buckets.is_power_of_two() && key.len() == n);
     let bits = buckets.trailing_zeros();
@@ -33,30 +42,33 @@ pub(crate) fn sort(bucket: &[u32], key: &[u64], buckets: usize, starts: &mut Vec
     let parts = n.div_ceil(PART).max(1);
     let part = |p: usize| p * PART..((p + 1) * PART).min(n);
     // Pass 1: counts per (part, super-bucket)...
-    let mut counts = vec![0u32; parts * supers];
-    parallel::for_each_chunk(&mut counts, supers, |first, h| {
+    let counts = &mut scratch.counts;
+    counts.clear();
+    counts.resize(parts * supers, 0);
+    parallel::for_each_chunk(counts, supers, |first, h| {
         for i in part(first / supers) {
             h[(bucket[i] >> shift) as usize] += 1;
         }
     });
-    // ...each part's segment of each super-bucket, super-bucket by super-bucket...
-    let mut moved = vec![0u32; n];
-    let mut segments: Vec<Vec<&mut [u32]>> = (0..parts).map(|_| Vec::with_capacity(supers)).collect();
-    let mut super_start = vec![0usize; supers + 1];
-    let mut rest = &mut moved[..];
+    // ...each part's segment of each super-bucket, carved super-bucket by
+    // super-bucket and kept part by part...
+    scratch.moved.resize(n, 0);
+    let mut segments: Vec<&mut [u32]> = std::iter::repeat_with(Default::default).take(parts * supers).collect();
+    let mut super_start = [0usize; (1 << SUPER_BITS) + 1];
+    let mut rest = &mut scratch.moved[..];
     for s in 0..supers {
         super_start[s] = n - rest.len();
-        for (p, segs) in segments.iter_mut().enumerate() {
+        for p in 0..parts {
             let (seg, r) = rest.split_at_mut(counts[p * supers + s] as usize);
-            segs.push(seg);
+            segments[p * supers + s] = seg;
             rest = r;
         }
     }
     super_start[supers] = n;
     // ...filled by the parts in index order.
-    parallel::for_each_item(&mut segments, |p, segs| {
-        let mut cursor = vec![0usize; supers];
-        for i in part(p) {
+    parallel::for_each_chunk(&mut segments, supers, |first, segs| {
+        let mut cursor = [0usize; 1 << SUPER_BITS];
+        for i in part(first / supers) {
             let s = (bucket[i] >> shift) as usize;
             segs[s][cursor[s]] = i as u32;
             cursor[s] += 1;
@@ -70,7 +82,7 @@ pub(crate) fn sort(bucket: &[u32], key: &[u64], buckets: usize, starts: &mut Vec
     starts.resize(buckets + 1, 0);
     let per_super = 1usize << shift;
     let mut runs: Vec<Run> = Vec::with_capacity(supers);
-    let (mut src, mut dst, mut st) = (&moved[..], &mut entries[..], &mut starts[..buckets]);
+    let (mut src, mut dst, mut st) = (&scratch.moved[..], &mut entries[..], &mut starts[..buckets]);
     for s in 0..supers {
         let len = super_start[s + 1] - super_start[s];
         let (a, b) = src.split_at(len);
@@ -84,24 +96,28 @@ pub(crate) fn sort(bucket: &[u32], key: &[u64], buckets: usize, starts: &mut Vec
         for &i in src.iter() {
             starts[bucket[i as usize] as usize & low] += 1;
         }
-        let mut at = *base as u32;
+        // Each bucket's start relative to the run, then advanced as its
+        // entries are written: it ends at the bucket's end.
+        let mut at = 0;
         for c in starts.iter_mut() {
             (*c, at) = (at, at + *c);
         }
-        // Cursors: where the next entry of each bucket goes, relative to the run.
-        let mut cursor: Vec<usize> = starts.iter().map(|&s| s as usize - *base).collect();
         for &i in src.iter() {
-            let b = bucket[i as usize] as usize & low;
-            dst[cursor[b]] = i;
-            cursor[b] += 1;
+            let b = &mut starts[bucket[i as usize] as usize & low];
+            dst[*b as usize] = i;
+            *b += 1;
         }
         // Entries are ascending within a bucket; a stable sort by key makes
         // each cell one run and keeps indices ascending within it.
-        for (b, &end) in cursor.iter().enumerate() {
-            let lo = starts[b] as usize - *base;
-            if end - lo > 1 {
-                dst[lo..end].sort_by_key(|&e| key[e as usize]);
+        let mut lo = 0;
+        for end in starts.iter_mut() {
+            let hi = *end as usize;
+            if hi - lo > 1 {
+                dst[lo..hi].sort_by_key(|&e| key[e as usize]);
             }
+            // Back from the end to the start of the bucket, made absolute.
+            *end = (*base + lo) as u32;
+            lo = hi;
         }
     });
     starts[buckets] = n as u32;
@@ -137,7 +153,7 @@ mod tests {
             // Few distinct keys, so buckets hold several cells and equal keys.
             let key: Vec<u64> = (0..n).map(|_| next() % 7).collect();
             let (mut starts, mut entries) = (Vec::new(), Vec::new());
-            super::sort(&bucket, &key, buckets, &mut starts, &mut entries);
+            super::sort(&bucket, &key, buckets, &mut Default::default(), &mut starts, &mut entries);
             let (e, s) = reference(&bucket, &key, buckets);
             assert_eq!(entries, e, "n {n}, {buckets} buckets");
             assert_eq!(starts, s, "n {n}, {buckets} buckets");

@@ -69,6 +69,8 @@ pub struct SpatialHash {
     shift: u32,
     /// Per work chunk of the all-pairs search: its pairs.
     chunk_pairs: Vec<Vec<(u32, u32)>>,
+    /// Buffers of the counting sort.
+    sort: super::counting_sort::SortScratch,
 }
 
 /// Points per work chunk of the all-pairs search.
@@ -121,7 +123,7 @@ impl SpatialHash {
                 *b = bucket(*key, shift) as u32;
             }
         });
-        super::counting_sort::sort(&self.bucket_of, &self.keys, buckets, &mut self.starts, &mut self.entries);
+        super::counting_sort::sort(&self.bucket_of, &self.keys, buckets, &mut self.sort, &mut self.starts, &mut self.entries);
         self.slot.clear();
         self.slot.resize(n, 0);
         for (k, &i) in self.entries.iter().enumerate() {
