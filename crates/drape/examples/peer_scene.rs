@@ -37,13 +37,22 @@ fn main() {
     let mut max_overlaps = 0;
     // In batches of 100 steps, as `drape run` steps a frame: one hand-off to the worker threads per batch.
     let mut left = total;
+    // Each full batch's rate too: on a shared host the fastest batch shows the code's own speed.
+    let mut batch_rates = Vec::new();
     while left > 0 {
         let count = left.min(100);
+        let tb = Instant::now();
         let r = solver.steps(&model, &mut state, dt, count as u32).expect("the benchmark is stable");
+        if count == 100 {
+            batch_rates.push(count as f64 * (n * n) as f64 / tb.elapsed().as_secs_f64());
+        }
         max_overlaps = max_overlaps.max(r.marbles.most_remaining_pairs);
         left -= count;
     }
     let wall = t0.elapsed().as_secs_f64();
+    batch_rates.sort_by(f64::total_cmp);
+    let fastest = batch_rates.last().copied().unwrap_or(f64::NAN);
+    let median = batch_rates.get(batch_rates.len() / 2).copied().unwrap_or(f64::NAN);
     let p = &state.positions;
     let h = 1.0 / (n - 1) as f32;
     let (mut smax, mut ssum, mut smin, mut count) = (0.0f32, 0.0f64, f32::MAX, 0usize);
@@ -54,7 +63,7 @@ fn main() {
         }
     }
     let mut json = format!(
-        "{{\"peer\": \"drape\", \"version\": \"{}\", \"solver\": \"mass-spring, fused symplectic Euler\", \"scene\": {scene}, \"n\": {n}, \"threads\": {threads}, \"dt\": {dt}, \"timed_substeps\": {total}, \"timed_wall_s\": {wall:.6}, \"substeps_per_s\": {:.3}, \"vertex_substeps_per_s\": {:.6e}, \"realtime_factor\": {:.5}, \"self_collision\": \"{marbles:?}\", \"finite\": {}, \"struct_stretch_max\": {smax:.6}, \"struct_stretch_mean\": {:.6}, \"struct_compress_min\": {smin:.6}",
+        "{{\"peer\": \"drape\", \"version\": \"{}\", \"solver\": \"mass-spring, fused symplectic Euler\", \"scene\": {scene}, \"n\": {n}, \"threads\": {threads}, \"dt\": {dt}, \"timed_substeps\": {total}, \"timed_wall_s\": {wall:.6}, \"substeps_per_s\": {:.3}, \"vertex_substeps_per_s\": {:.6e}, \"realtime_factor\": {:.5}, \"batch_rate_median\": {median:.6e}, \"batch_rate_fastest\": {fastest:.6e}, \"self_collision\": \"{marbles:?}\", \"finite\": {}, \"struct_stretch_max\": {smax:.6}, \"struct_stretch_mean\": {:.6}, \"struct_compress_min\": {smin:.6}",
         env!("CARGO_PKG_VERSION"),
         total as f64 / wall,
         total as f64 * (n * n) as f64 / wall,

@@ -73,6 +73,38 @@ pub(crate) fn interleave3(x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], out: &mut
     }
 }
 
+/// Bit l set when `a[l] <= bound` (false for NaN): one vector comparison
+/// where the processor has AVX-512. (Left to the compiler, a mask of 16
+/// lanes comes out as pieces of 8, 4, 2 and 1 lanes.)
+#[inline(always)]
+pub(crate) fn mask_le(a: &[f32; 16], bound: f32) -> u32 {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the processor supports AVX-512F, checked just above.
+        return unsafe { avx512::mask_le(a, bound) };
+    }
+    let mut m = 0;
+    for (l, x) in a.iter().enumerate() {
+        m |= ((*x <= bound) as u32) << l;
+    }
+    m
+}
+
+/// Bit l set when `a[l] != 0` (true for NaN), as [`mask_le`].
+#[inline(always)]
+pub(crate) fn mask_nonzero(a: &[f32; 16]) -> u32 {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the processor supports AVX-512F, checked just above.
+        return unsafe { avx512::mask_nonzero(a) };
+    }
+    let mut m = 0;
+    for (l, x) in a.iter().enumerate() {
+        m |= ((*x != 0.0) as u32) << l;
+    }
+    m
+}
+
 #[cfg(target_arch = "x86_64")]
 mod avx512 {
     use std::arch::x86_64::*;
@@ -148,6 +180,24 @@ mod avx512 {
         16 * blocks
     }
 
+    /// [`super::mask_le`].
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    pub(super) fn mask_le(a: &[f32; 16], bound: f32) -> u32 {
+        // SAFETY: a 16-float load from a 16-float array.
+        let v = unsafe { _mm512_loadu_ps(a.as_ptr()) };
+        _mm512_cmp_ps_mask::<_CMP_LE_OQ>(v, _mm512_set1_ps(bound)) as u32
+    }
+
+    /// [`super::mask_nonzero`].
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    pub(super) fn mask_nonzero(a: &[f32; 16]) -> u32 {
+        // SAFETY: a 16-float load from a 16-float array.
+        let v = unsafe { _mm512_loadu_ps(a.as_ptr()) };
+        _mm512_cmp_ps_mask::<_CMP_NEQ_UQ>(v, _mm512_setzero_ps()) as u32
+    }
+
     /// [`super::interleave3`].
     #[inline]
     #[target_feature(enable = "avx512f")]
@@ -165,6 +215,21 @@ mod avx512 {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn masks_agree_with_the_lane_by_lane_comparisons() {
+        let mut a = [0.0f32; 16];
+        for (l, x) in a.iter_mut().enumerate() {
+            *x = l as f32 - 6.0;
+        }
+        (a[3], a[9], a[12]) = (f32::NAN, -0.0, f32::INFINITY);
+        for bound in [-7.0, -0.0, 0.0, 2.5, 100.0, f32::NAN] {
+            let want = (0..16).fold(0u32, |m, l| m | (((a[l] <= bound) as u32) << l));
+            assert_eq!(super::mask_le(&a, bound), want, "bound {bound}");
+        }
+        let want = (0..16).fold(0u32, |m, l| m | (((a[l] != 0.0) as u32) << l));
+        assert_eq!(super::mask_nonzero(&a), want);
+    }
+
     #[test]
     fn interleave_and_deinterleave_are_inverse_and_exact() {
         for n in [0usize, 5, 16, 37, 64] {

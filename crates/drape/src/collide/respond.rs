@@ -65,18 +65,11 @@ impl<'m> StepContacts<'m> {
         for b in &self.bounds[..self.colliders.len()] {
             let Some((c, reach2)) = *b else { return u32::MAX };
             let mut d2 = [0.0f32; LANES];
-            let mut any = false;
-            for l in 0..LANES {
+            for (l, d2) in d2.iter_mut().enumerate() {
                 let (dx, dy, dz) = (x[0][l] - c.x, x[1][l] - c.y, x[2][l] - c.z);
-                d2[l] = dx * dx + dy * dy + dz * dz;
-                any |= d2[l] <= reach2;
+                *d2 = dx * dx + dy * dy + dz * dz;
             }
-            // Most blocks are far from every collider: one vector test decides.
-            if any {
-                for (l, d) in d2.iter().enumerate() {
-                    mask |= ((*d <= reach2) as u32) << l;
-                }
-            }
+            mask |= crate::simd::mask_le(&d2, reach2);
         }
         mask
     }

@@ -30,8 +30,14 @@ use std::ops::Range;
 pub const LANES: usize = crate::model::STENCIL_BLOCK;
 pub(crate) type Lane = [f32; LANES];
 
-/// Rows in the rings; a fourth force row stays zero and stands for the rows above the cloth.
+/// Rows in the state ring; a fourth row stays zero and stands for the rows past the cloth.
 const RING: usize = 3;
+
+/// Rows kept of the forces of each forward offset (+1, +2, nx−1, nx, nx+1,
+/// 2·nx): as many as rows back its backward springs reach, plus one. One
+/// more row, after them, stays zero and stands for the rows above the cloth.
+/// (Keeping three of each would not fit the level-1 cache at 128 columns.)
+const DEPTH: [usize; 6] = [1, 1, 2, 2, 2, 3];
 
 /// Buffers of one band.
 #[derive(Debug, Clone, Default)]
@@ -60,14 +66,23 @@ impl Ring {
         let width = st.width as usize;
         Ring { nx: st.nx as usize, ny: st.ny as usize, width, stride: width + 2 * LANES }
     }
-    /// Buffer index of column 0 of cloth row `r` (negative: above the cloth).
+    /// State-ring buffer index of column 0 of cloth row `r`.
     #[inline(always)]
     fn row(&self, r: isize) -> usize {
-        let slot = if r < 0 { RING } else { r as usize % RING };
-        slot * self.stride + LANES
+        Self::slot(r, RING) * self.stride + LANES
     }
-    fn len(&self) -> usize {
-        (RING + 1) * self.stride
+    /// Force-ring buffer index of column 0 of cloth row `r` for forward offset `o` (negative: above the cloth).
+    #[inline(always)]
+    fn force_row(&self, o: usize, r: isize) -> usize {
+        Self::slot(r, DEPTH[o]) * self.stride + LANES
+    }
+    #[inline(always)]
+    fn slot(r: isize, depth: usize) -> usize {
+        if r < 0 { depth } else { r as usize % depth }
+    }
+    /// Length of a ring of `depth` rows and its zero row.
+    fn len(&self, depth: usize) -> usize {
+        (depth + 1) * self.stride
     }
 }
 
@@ -82,8 +97,9 @@ fn band_body<S: Store>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: 
     let (oa, ob, start) = out;
     let ring = Ring::new(st);
     sc.tally = Default::default();
-    let len = ring.len();
-    for a in sc.state.iter_mut().chain(sc.force.iter_mut().flatten()) {
+    let rings = sc.state.iter_mut().map(|a| (a, RING)).chain(sc.force.iter_mut().zip(DEPTH).flat_map(|(f, d)| f.iter_mut().map(move |a| (a, d))));
+    for (a, depth) in rings {
+        let len = ring.len(depth);
         if a.len() != len {
             // Padding and the zero row are never written afterwards.
             *a = vec![0.0; len];
@@ -136,7 +152,8 @@ fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, state: &[Vec<f32>; 6]
         let there = blocks6(state, b0, w);
         let p = [&st.rest[o][params.clone()], &st.stiffness[o][params.clone()], &st.damping[o][params.clone()]].map(|s| s.as_chunks::<LANES>().0);
         let [ox, oy, oz] = out;
-        let mut out = [&mut ox[a0..a0 + w], &mut oy[a0..a0 + w], &mut oz[a0..a0 + w]].map(|s| s.as_chunks_mut::<LANES>().0);
+        let f0 = ring.force_row(o, ri);
+        let mut out = [&mut ox[f0..f0 + w], &mut oy[f0..f0 + w], &mut oz[f0..f0 + w]].map(|s| s.as_chunks_mut::<LANES>().0);
         // Two copies of the loop, so the one without the check does no extra work.
         match stretch2 {
             Some(s2) => {
@@ -193,19 +210,25 @@ fn spring_block<const CHECK: bool>(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p: &[&[La
 fn finish_row<S: Store>(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, sc: &mut BandScratch, store: &S, out: (&mut [S::A], &mut [S::B], usize)) {
     let (oa, ob, start) = out;
     let (ri, w) = (r as isize, ring.width);
-    let (up2, up, here) = (ring.row(ri - 2), ring.row(ri - 1), ring.row(ri));
     // Backward springs, most distant first (offsets 2nx, nx+1, nx, nx−1, 2, 1):
-    // the buffer index, for column 0, of the vertex each starts from.
-    let back = [up2, up - 1, up, up + 1, here - 2, here - 1];
+    // the force-ring index, for column 0, of the vertex each starts from.
+    let fr = |o: usize, dr: isize| ring.force_row(o, ri - dr);
+    let back = [fr(5, 2), fr(4, 1) - 1, fr(3, 1), fr(2, 1) + 1, fr(1, 0) - 2, fr(0, 0) - 1];
     let f = &sc.force;
     let backward: [[&[Lane]; 3]; 6] = std::array::from_fn(|k| {
         let o = 5 - k;
         std::array::from_fn(|c| f[o][c][back[k]..back[k] + w].as_chunks::<LANES>().0)
     });
-    let forward: [[&[Lane]; 3]; 6] = std::array::from_fn(|o| std::array::from_fn(|c| f[o][c][here..here + w].as_chunks::<LANES>().0));
-    let [xs, ys, zs, us, vs, ws] = blocks6(&sc.state, here, w);
+    let forward: [[&[Lane]; 3]; 6] = std::array::from_fn(|o| {
+        let at = fr(o, 0);
+        std::array::from_fn(|c| f[o][c][at..at + w].as_chunks::<LANES>().0)
+    });
+    let [xs, ys, zs, us, vs, ws] = blocks6(&sc.state, ring.row(ri), w);
     let model = ctx.model;
-    for b in 0..w / LANES {
+    let blocks = w / LANES;
+    // What makes `sum_block`'s unchecked reads sound: every row has `blocks` blocks.
+    assert!(backward.iter().chain(&forward).flatten().all(|row| row.len() == blocks), "force rows are one padded row long");
+    for b in 0..blocks {
         let spring = sum_block(&backward, &forward, b);
         let (x, v) = ([&xs[b], &ys[b], &zs[b]], [&us[b], &vs[b], &ws[b]]);
         let col = b * LANES;
@@ -229,12 +252,17 @@ fn finish_row<S: Store>(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, 
 /// The total spring force on block `b` of a row, in the gather's order:
 /// minus the backward springs' forces seen from their other ends (most
 /// distant first), then the forward springs' (nearest first).
+///
+/// The caller guarantees b < the length of every row: the 36 reads are not
+/// bounds-checked. (Checked, they cost 4 % of a scene-1 step at 128²: the
+/// compiler cannot hoist the checks of rows it holds in an array.)
 #[inline(always)]
 fn sum_block(backward: &[[&[Lane]; 3]; 6], forward: &[[&[Lane]; 3]; 6], b: usize) -> [Lane; 3] {
     let mut acc = [[0.0f32; LANES]; 3];
     for o in backward {
         for c in 0..3 {
-            let f = &o[c][b];
+            // SAFETY: b < every row's length (the caller's assertion).
+            let f = unsafe { o[c].get_unchecked(b) };
             for l in 0..LANES {
                 acc[c][l] += -f[l];
             }
@@ -242,7 +270,8 @@ fn sum_block(backward: &[[&[Lane]; 3]; 6], forward: &[[&[Lane]; 3]; 6], b: usize
     }
     for o in forward {
         for c in 0..3 {
-            let f = &o[c][b];
+            // SAFETY: as above.
+            let f = unsafe { o[c].get_unchecked(b) };
             for l in 0..LANES {
                 acc[c][l] += f[l];
             }

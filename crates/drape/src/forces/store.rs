@@ -87,10 +87,7 @@ impl Store for SymplecticStore<'_> {
         acc.non_finite |= bad;
         let Some(contacts) = self.contacts else { return };
         // Free vertices of the block that may touch a collider: resolved one by one.
-        let mut free = 0u32;
-        for (l, wl) in w.iter().enumerate() {
-            free |= ((*wl != 0.0) as u32) << l;
-        }
+        let free = crate::simd::mask_nonzero(w);
         let in_range = ((1u32 << lanes.end) - 1) & !((1u32 << lanes.start) - 1);
         let mut todo = contacts.candidates([&xn[0], &xn[1], &xn[2]]) & free & in_range;
         while todo != 0 {
