@@ -75,19 +75,21 @@ for r in rows:
     name = r["peer"] if r["peer"] != "drape" or r["scene"] == 1 else f"drape ({r['self_collision']})"
     table.setdefault(key(r), {})[name] = r
 peers = ["taichi", "newton"]
-print(f"{'scene':>5} {'N':>5} {'simulator':<22} {'vertex-substeps/s':>18} {'x taichi':>9} {'x newton':>9}  check")
+print(f"{'scene':>5} {'N':>5} {'simulator':<22} {'vertex-substeps/s':>18} {'x taichi':>9} {'x newton':>9} {'best 100':>10}  check")
 for (scene, n), sims in sorted(table.items()):
     for name, r in sims.items():
         if name in peers:
             continue
         ratio = lambda p: f"{r['vertex_substeps_per_s'] / sims[p]['vertex_substeps_per_s']:.1f}" if p in sims else "-"
         chk = f"min d-R {r['min_dist_minus_radius']:.2e}, inside {r['n_inside']}" if scene == 1 else f"overlaps left {r.get('overlapping_marble_pairs_max', '-')}"
-        print(f"{scene:>5} {n:>5} {name:<22} {r['vertex_substeps_per_s']:>18.3e} {ratio('taichi'):>9} {ratio('newton'):>9}  {chk}")
+        best = f"{r['batch_rate_fastest']:.3e}" if "batch_rate_fastest" in r else "-"
+        print(f"{scene:>5} {n:>5} {name:<22} {r['vertex_substeps_per_s']:>18.3e} {ratio('taichi'):>9} {ratio('newton'):>9} {best:>10}  {chk}")
     for p in peers:
         if p in sims:
             r = sims[p]
             chk = f"min d-R {r['min_dist_minus_radius']:.2e}, inside {r['n_inside']}" if scene == 1 else ""
-            print(f"{scene:>5} {n:>5} {p:<22} {r['vertex_substeps_per_s']:>18.3e} {'':>9} {'':>9}  {chk}")
+            print(f"{scene:>5} {n:>5} {p:<22} {r['vertex_substeps_per_s']:>18.3e} {'':>9} {'':>9} {'':>10}  {chk}")
+print("best 100: drape's fastest batch of 100 steps in the run (the host's noise barely touches it); ratios use the whole run")
 for l in open(sys.argv[2]):
     r = json.loads(l)
     print(f"scene 2, N = {r['n']}, 1.5 s, marbles {r['self_collision']}: {r['self_intersections']} crossing triangle pairs in the final mesh")
