@@ -109,3 +109,48 @@ fn fused_step_with_collisions_matches_integrate_then_respond() {
         assert_eq!(reference.velocities, state.velocities, "{response:?}");
     }
 }
+
+/// With one fixed sphere the fused step resolves whole blocks of vertices at
+/// once; it must still equal integrating everything, then `collide::respond`
+/// one vertex at a time — for every response, one pass or several, with the
+/// cloth thrown deep into the ball (one vertex aimed at its centre).
+#[test]
+fn fused_step_with_one_fixed_sphere_matches_integrate_then_respond() {
+    use drape::collide::{Collider, ColliderMotion, Pose, Response, Shape};
+    let spec = ClothSpec::grid(GridSpec::new(1.0, 1.0, 40, 40)).with_pins(vec![PinSpec::fixed(PinSelector::Corners(vec![Corner::I0J0]))]);
+    for passes in [1, SolverSettings::default().collision_passes] {
+        for response in [Response::Slide, Response::Stick, Response::Friction(0.3), Response::Friction(20.0)] {
+            let centre = Vec3::new(0.05, -0.3, 0.02);
+            let ball = Collider::new("ball", Shape::Sphere { radius: 0.35 }, ColliderMotion::Static(Pose::at(centre)), response, 0.004, "collider[0]").unwrap();
+            let model = ModelBuilder::new().cloth(spec.clone()).collider(ball).build().unwrap();
+            let mut state = State::new(&model);
+            let n = model.vertex_count();
+            for (i, v) in state.velocities.iter_mut().enumerate() {
+                *v = Vec3::new(0.3 * ((i % 7) as f32 - 3.0), -6.0 - (i % 5) as f32, 0.2 * ((i % 3) as f32 - 1.0));
+            }
+            state.velocities[0] = Vec3::ZERO;
+            // One vertex lands exactly on the centre: the per-vertex path's special case.
+            let k = n / 2 + 7;
+            let dt = 5e-2;
+            state.velocities[k] = (centre - state.positions[k]) / dt;
+            let settings = SolverSettings { collision_passes: passes, ..SolverSettings::default() };
+            let (x, v) = (state.positions.clone(), state.velocities.clone());
+            let mut sol = Solver::new(&model, settings);
+            let Ok(report) = sol.step(&model, &mut state, dt) else { panic!("{response:?}: the step should not fail") };
+            assert!(report.contacts.contacts > 200, "{response:?}, {passes} passes: most of the cloth should be inside the ball, {:?}", report.contacts);
+            let mut f = vec![Vec3::ZERO; n];
+            compute_with(&model, &x, &v, &mut ForceScratch::default(), &mut f, SpringPath::GatherOnly);
+            let mut reference = State::new(&model);
+            for i in 0..n {
+                let vn = v[i] + (f[i] * model.inv_mass[i]) * dt;
+                reference.velocities[i] = if model.is_pinned(i) { Vec3::ZERO } else { vn };
+                reference.positions[i] = if model.is_pinned(i) { x[i] } else { x[i] + vn * dt };
+            }
+            let stats = drape::collide::respond(&model, &x, &mut reference, 0.0, dt as f64, passes);
+            assert_eq!(stats, report.contacts, "{response:?}, {passes} passes");
+            let same = |a: &[Vec3], b: &[Vec3]| a.iter().zip(b).all(|(p, q)| p.to_array().map(f32::to_bits) == q.to_array().map(f32::to_bits));
+            assert!(same(&reference.positions, &state.positions), "{response:?}, {passes} passes: positions differ");
+            assert!(same(&reference.velocities, &state.velocities), "{response:?}, {passes} passes: velocities differ");
+        }
+    }
+}

@@ -53,6 +53,12 @@ impl Frame {
         }
     }
 
+    /// The collider's position when it neither moves over the step nor is
+    /// rotated: then `local` and `world` are exactly −/+ this translation.
+    pub fn fixed_translation(&self) -> Option<Vec3> {
+        (self.unrotated && !self.moving).then_some(self.pos1)
+    }
+
     /// World point → collider frame at the end of the step.
     #[inline]
     pub fn local(&self, x: Vec3) -> Vec3 {

@@ -22,6 +22,7 @@ mod respond;
 mod response;
 mod shape;
 mod sphere;
+mod sphere_block;
 
 pub use collider::Collider;
 pub use mesh::MeshShape;

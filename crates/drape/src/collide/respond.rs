@@ -6,7 +6,8 @@
 use super::collider::Collider;
 use super::frame::Frame;
 use super::response::Response;
-use super::shape::Projection;
+use super::shape::{Projection, Shape};
+use super::sphere_block::SphereBlock;
 use super::ContactStats;
 use crate::model::Model;
 use crate::state::State;
@@ -27,6 +28,9 @@ pub(crate) struct StepContacts<'m> {
     /// STACK_FRAMES colliders are pre-tested; with more, every lane is a candidate.
     bounds: [Option<(Vec3, f32)>; STACK_FRAMES],
     passes: u32,
+    /// The only collider, when it is a sphere that neither moves nor turns:
+    /// blocks of vertices are then resolved all at once.
+    sphere: Option<SphereBlock>,
 }
 
 impl<'m> StepContacts<'m> {
@@ -36,7 +40,7 @@ impl<'m> StepContacts<'m> {
         if colliders.is_empty() {
             return None;
         }
-        let mut sc = StepContacts { colliders, stack: [Frame::default(); STACK_FRAMES], heap: Vec::new(), bounds: [None; STACK_FRAMES], passes: passes.max(1) };
+        let mut sc = StepContacts { colliders, stack: [Frame::default(); STACK_FRAMES], heap: Vec::new(), bounds: [None; STACK_FRAMES], passes: passes.max(1), sphere: None };
         if colliders.len() <= STACK_FRAMES {
             for (f, c) in sc.stack.iter_mut().zip(colliders) {
                 *f = Frame::new(c, t0, t1);
@@ -46,6 +50,9 @@ impl<'m> StepContacts<'m> {
         }
         for (k, (c, f)) in colliders.iter().zip(sc.stack).enumerate().take(STACK_FRAMES) {
             sc.bounds[k] = c.shape().bounding_ball().map(|(centre, r)| (f.world(centre), (r + c.thickness()).powi(2)));
+        }
+        if let ([c], Shape::Sphere { radius }, Some(centre)) = (colliders, colliders[0].shape(), sc.stack[0].fixed_translation()) {
+            sc.sphere = Some(SphereBlock { centre: centre.to_array(), radius: *radius, thickness: c.thickness(), response: c.response(), passes: sc.passes });
         }
         Some(sc)
     }
@@ -72,6 +79,12 @@ impl<'m> StepContacts<'m> {
             mask |= crate::simd::mask_le(&d2, reach2);
         }
         mask
+    }
+
+    /// The block path for the lone unmoving sphere, if that is the scene.
+    #[inline(always)]
+    pub fn sphere_block(&self) -> Option<&SphereBlock> {
+        self.sphere.as_ref()
     }
 
     /// Resolves one free vertex: start-of-step position `s`, end-of-step `x`, `v`.
@@ -202,5 +215,12 @@ fn contact_velocity(v: Vec3, vs: Vec3, n: Vec3, keep: f32) -> Vec3 {
     let vr = v - vs;
     let vn = n.dot(vr);
     let tangential = vr - n * vn;
-    vs + n * vn.max(0.0) + tangential * keep
+    vs + n * outward(vn) + tangential * keep
+}
+
+/// The outward part of a normal speed: `vn` if positive, else +0 (a select,
+/// not `max`, so −0 and NaN come out the same in every lane of every path).
+#[inline(always)]
+pub(super) fn outward(vn: f32) -> f32 {
+    if vn > 0.0 { vn } else { 0.0 }
 }

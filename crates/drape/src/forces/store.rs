@@ -65,6 +65,17 @@ impl Store for SymplecticStore<'_> {
             (xn[0][l], xn[1][l], xn[2][l]) = (x0[l] + vx * dt, x1[l] + vy * dt, x2[l] + vz * dt);
         }
         let k0 = g0 as isize - start as isize;
+        // Free vertices of the block that may touch a collider.
+        let mut todo = 0;
+        if let Some(contacts) = self.contacts {
+            let free = crate::simd::mask_nonzero(w);
+            let in_range = ((1u32 << lanes.end) - 1) & !((1u32 << lanes.start) - 1);
+            todo = contacts.candidates([&xn[0], &xn[1], &xn[2]]) & free & in_range;
+            if let Some(sphere) = contacts.sphere_block().filter(|_| todo != 0) {
+                // All at once; the lanes it hands back go one by one below.
+                todo = sphere.resolve(todo, x, &mut xn, &mut vn, &mut acc.contacts);
+            }
+        }
         if lanes == (0..LANES) {
             // The usual case, a whole block: interleaved stores of 16 vertices.
             let k0 = k0 as usize;
@@ -86,10 +97,7 @@ impl Store for SymplecticStore<'_> {
         }
         acc.non_finite |= bad;
         let Some(contacts) = self.contacts else { return };
-        // Free vertices of the block that may touch a collider: resolved one by one.
-        let free = crate::simd::mask_nonzero(w);
-        let in_range = ((1u32 << lanes.end) - 1) & !((1u32 << lanes.start) - 1);
-        let mut todo = contacts.candidates([&xn[0], &xn[1], &xn[2]]) & free & in_range;
+        // The rest one by one.
         while todo != 0 {
             let l = todo.trailing_zeros() as usize;
             todo &= todo - 1;

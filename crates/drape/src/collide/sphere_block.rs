@@ -1,0 +1,210 @@
+//! The response to one sphere that neither moves nor turns, for a block of
+//! sixteen vertices at once — the common case of a cloth draped over a ball.
+//!
+//! Lane by lane it does exactly the arithmetic of the per-vertex path
+//! (`respond::resolve_vertex` with a sphere's `contact` and `apply`, whose
+//! frame maps are then plain translations), written branch-free so the
+//! compiler vectorises it; so both paths give the same bits, which the tests
+//! check. A lane this path does not settle — the vertex at the very centre,
+//! or one found inside again after the move while more passes are allowed —
+//! is handed back to the per-vertex path, untouched.
+
+use super::ContactStats;
+use super::response::Response;
+use crate::forces::stencil::{LANES, Lane};
+
+/// One unmoving, unrotated sphere and how vertices inside it respond.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct SphereBlock {
+    /// World centre [m].
+    pub centre: [f32; 3],
+    /// [m]
+    pub radius: f32,
+    /// The collider's thickness [m]: vertices are kept this far outside.
+    pub thickness: f32,
+    pub response: Response,
+    /// Response passes per vertex (≥ 1).
+    pub passes: u32,
+}
+
+/// `contact` for one lane: whether `x` is deeper than `threshold` inside the
+/// sphere grown by its thickness, the collider-frame surface point, normal
+/// and penetration depth; and whether the lane is degenerate (at the centre,
+/// where the per-vertex path picks a direction, or not a number).
+#[derive(Clone, Copy)]
+struct Contact {
+    hit: bool,
+    degenerate: bool,
+    point: [f32; 3],
+    normal: [f32; 3],
+    depth: f32,
+}
+
+impl SphereBlock {
+    #[inline(always)]
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a > b)` is true for NaN, as the per-vertex path treats it
+    fn contact(&self, x: [f32; 3], threshold: f32) -> Contact {
+        let (r, th) = (self.radius, self.thickness);
+        let p = [x[0] - self.centre[0], x[1] - self.centre[1], x[2] - self.centre[2]];
+        // sphere::culls with margin th − threshold, then sphere::project.
+        let reach = r + (th - threshold);
+        let d2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+        // Not culled (NaN is not culled either: the per-vertex path then takes the centre case).
+        let near = !(d2 > reach * reach);
+        let d = d2.sqrt();
+        let normal = [p[0] / d, p[1] / d, p[2] / d];
+        let point = [normal[0] * r, normal[1] * r, normal[2] * r];
+        let depth = th - (d - r);
+        Contact { hit: near & (depth > threshold), degenerate: near & !(d2 > 0.0), point, normal, depth }
+    }
+
+    /// Resolves the lanes `todo` of the block of end-of-step positions and
+    /// velocities `x`, `v` (start-of-step positions `s`) in place and adds
+    /// their statistics; returns the lanes left to the per-vertex path,
+    /// which it has not touched.
+    #[inline(always)]
+    pub fn resolve(&self, todo: u32, s: [&Lane; 3], x: &mut [Lane; 3], v: &mut [Lane; 3], stats: &mut ContactStats) -> u32 {
+        let (mut xo, mut vo) = (*x, *v);
+        let (mut hit, mut again, mut odd) = ([false; LANES], [false; LANES], [false; LANES]);
+        let mut depth = [0.0f32; LANES];
+        let th = self.thickness;
+        for l in 0..LANES {
+            let xl = [x[0][l], x[1][l], x[2][l]];
+            let vl = [v[0][l], v[1][l], v[2][l]];
+            let sl = [s[0][l], s[1][l], s[2][l]];
+            let c = self.contact(xl, 0.0);
+            let n = c.normal;
+            // Frame::world(point) + n·thickness.
+            let surface: [f32; 3] = std::array::from_fn(|k| (self.centre[k] + c.point[k]) + n[k] * th);
+            let (target, vel, extra_odd) = match self.response {
+                Response::Stick => {
+                    let back = self.contact(sl, rounding(sl));
+                    let target = if back.hit { surface } else { sl };
+                    (target, [0.0; 3], back.degenerate)
+                }
+                Response::Slide => (surface, contact_velocity(vl, n, 1.0), false),
+                Response::Friction(mu) => {
+                    let d: [f32; 3] = std::array::from_fn(|k| surface[k] - sl[k]);
+                    let nd = dot(n, d);
+                    let tangential: [f32; 3] = std::array::from_fn(|k| d[k] - n[k] * nd);
+                    let len = dot(tangential, tangential).sqrt();
+                    let reduce = mu * c.depth;
+                    let all = len <= reduce;
+                    let (ratio, kept) = (reduce / len, 1.0 - reduce / len);
+                    let target: [f32; 3] = std::array::from_fn(|k| if all { surface[k] - tangential[k] } else { surface[k] - tangential[k] * ratio });
+                    (target, contact_velocity(vl, n, if all { 0.0 } else { kept }), false)
+                }
+            };
+            let after = self.contact(target, rounding(target));
+            for k in 0..3 {
+                xo[k][l] = target[k];
+                vo[k][l] = vel[k];
+            }
+            (hit[l], again[l], depth[l]) = (c.hit, after.hit, c.depth);
+            odd[l] = c.degenerate | (c.hit & (extra_odd | after.degenerate));
+        }
+        let bits = |a: &[bool; LANES]| a.iter().enumerate().fold(0u32, |m, (l, b)| m | ((*b as u32) << l));
+        let (hit, again, odd) = (bits(&hit) & todo, bits(&again), bits(&odd) & todo);
+        let handed_back = odd | if self.passes > 1 { hit & again } else { 0 };
+        let mut done = hit & !handed_back;
+        stats.contacts += done.count_ones();
+        if self.passes == 1 {
+            stats.still_inside += (done & again).count_ones();
+        }
+        while done != 0 {
+            let l = done.trailing_zeros() as usize;
+            done &= done - 1;
+            stats.max_penetration = stats.max_penetration.max(depth[l]);
+            for k in 0..3 {
+                x[k][l] = xo[k][l];
+                v[k][l] = vo[k][l];
+            }
+        }
+        handed_back
+    }
+}
+
+#[inline(always)]
+fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// `respond::rounding`, lane-wise.
+#[inline(always)]
+fn rounding(x: [f32; 3]) -> f32 {
+    let max = |a: f32, b: f32| if a > b { a } else { b };
+    2.0 * f32::EPSILON * (1.0 + max(x[0].abs(), max(x[1].abs(), x[2].abs())))
+}
+
+/// `respond::contact_velocity` with a surface at rest.
+#[inline(always)]
+fn contact_velocity(v: [f32; 3], n: [f32; 3], keep: f32) -> [f32; 3] {
+    let vr: [f32; 3] = std::array::from_fn(|k| v[k] - 0.0);
+    let vn = dot(n, vr);
+    let out = super::respond::outward(vn);
+    std::array::from_fn(|k| (0.0 + n[k] * out) + (vr[k] - n[k] * vn) * keep)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::collide::{Collider, ColliderMotion, Pose, Shape, StepContacts};
+    use crate::{ClothSpec, GridSpec, ModelBuilder};
+    use glam::Vec3;
+
+    /// Lanes chosen to reach every branch: outside, grazing, inside, deep,
+    /// exactly at the centre, not a number, and moving every way.
+    fn block(centre: Vec3, r: f32) -> ([Lane; 3], [Lane; 3], [Lane; 3]) {
+        let (mut s, mut x, mut v) = ([[0.0f32; LANES]; 3], [[0.0f32; LANES]; 3], [[0.0f32; LANES]; 3]);
+        for l in 0..LANES {
+            let dir = Vec3::new((l as f32 * 0.7).sin(), (l as f32 * 1.3).cos(), 0.3 * l as f32 - 2.0).normalize();
+            let depth = [1.5, 1.01, 1.0, 0.999, 0.9, 0.5, 0.1, 0.0][l % 8];
+            let p = centre + dir * (r * depth);
+            let q = p + Vec3::new(0.01 * l as f32, 0.05, -0.02) * if l % 3 == 0 { 0.0 } else { 1.0 };
+            let vel = Vec3::new(1.0 - l as f32 * 0.2, -2.0 + 0.3 * l as f32, 0.5);
+            for k in 0..3 {
+                (x[k][l], s[k][l], v[k][l]) = (p[k], q[k], vel[k]);
+            }
+        }
+        for k in 0..3 {
+            x[k][7] = centre[k];
+            x[k][13] = f32::NAN;
+        }
+        (s, x, v)
+    }
+
+    #[test]
+    fn a_block_at_once_gives_the_bits_of_one_vertex_at_a_time() {
+        let (centre, r) = (Vec3::new(0.2, -0.5, 0.1), 0.4);
+        for response in [Response::Slide, Response::Stick, Response::Friction(0.5), Response::Friction(50.0)] {
+            for passes in [1, 4] {
+                let ball = Collider::new("ball", Shape::Sphere { radius: r }, ColliderMotion::Static(Pose::at(centre)), response, 0.01, "c").unwrap();
+                let model = ModelBuilder::new().cloth(ClothSpec::grid(GridSpec::new(1.0, 1.0, 4, 4))).collider(ball).build().unwrap();
+                let contacts = StepContacts::new(&model, 0.0, 0.01, passes).unwrap();
+                let sphere = contacts.sphere_block().expect("one fixed sphere takes the block path");
+                let (s, x0, v0) = block(centre, r);
+                let (mut x, mut v) = (x0, v0);
+                let mut stats = ContactStats::default();
+                let back = sphere.resolve(u32::MAX >> 16, [&s[0], &s[1], &s[2]], &mut x, &mut v, &mut stats);
+                assert!(back & (1 << 7) != 0 && back & (1 << 13) != 0, "{response:?}: the centre and NaN lanes go back, {back:b}");
+                let mut want = ContactStats::default();
+                for l in 0..LANES {
+                    let lane = |a: &[Lane; 3]| Vec3::new(a[0][l], a[1][l], a[2][l]);
+                    let (mut xs, mut vs) = (lane(&x0), lane(&v0));
+                    contacts.resolve(lane(&s), &mut xs, &mut vs, &mut want);
+                    if back & (1 << l) != 0 {
+                        assert_eq!((lane(&x).to_array().map(f32::to_bits), lane(&v).to_array().map(f32::to_bits)), (lane(&x0).to_array().map(f32::to_bits), lane(&v0).to_array().map(f32::to_bits)), "lane {l} handed back untouched");
+                        // What the caller then does for it.
+                        let (mut xb, mut vb) = (lane(&x0), lane(&v0));
+                        contacts.resolve(lane(&s), &mut xb, &mut vb, &mut stats);
+                    } else {
+                        let bits = |p: Vec3| p.to_array().map(f32::to_bits);
+                        assert_eq!((bits(lane(&x)), bits(lane(&v))), (bits(xs), bits(vs)), "{response:?}, {passes} passes, lane {l}");
+                    }
+                }
+                assert_eq!(stats, want, "{response:?}, {passes} passes");
+                assert!(want.contacts >= 8, "{response:?}: most lanes are inside, {want:?}");
+            }
+        }
+    }
+}
