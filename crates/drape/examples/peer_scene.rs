@@ -50,6 +50,9 @@ fn main() {
         left -= count;
     }
     let wall = t0.elapsed().as_secs_f64();
+    if std::env::var_os("PEER_SCENE_BATCHES").is_some() {
+        eprintln!("batch rates: {:?}", batch_rates.iter().map(|r| format!("{r:.2e}")).collect::<Vec<_>>());
+    }
     batch_rates.sort_by(f64::total_cmp);
     let fastest = batch_rates.last().copied().unwrap_or(f64::NAN);
     let median = batch_rates.get(batch_rates.len() / 2).copied().unwrap_or(f64::NAN);

@@ -110,7 +110,14 @@ fn band_body<S: Store>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: 
     load_row(ctx, st, &ring, first + 1, &mut sc.state);
     for r in first..band.end {
         load_row(ctx, st, &ring, r + 2, &mut sc.state);
-        sc.tally.overstretched |= springs_of_row(st, &ring, r, &sc.state, &mut sc.force, ctx.stretch2);
+        // A halo row needs only the springs reaching into the band's own rows
+        // (the band above owns, computes and checks all of them).
+        let offsets = match band.start.saturating_sub(r) {
+            2 => 5..6,
+            1 => 2..6,
+            _ => 0..6,
+        };
+        sc.tally.overstretched |= springs_of_row(st, &ring, r, offsets, &sc.state, &mut sc.force, ctx.stretch2);
         if r >= band.start {
             finish_row(ctx, st, &ring, r, sc, store, (&mut *oa, &mut *ob, start));
         }
@@ -139,7 +146,7 @@ fn load_row(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, state: &mut 
 /// Forces of the springs from row `r` to their six forward neighbours; true
 /// when `stretch2` is given and one is longer than √`stretch2` times its rest length.
 #[inline(always)]
-fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, state: &[Vec<f32>; 6], force: &mut [[Vec<f32>; 3]; 6], stretch2: Option<f32>) -> bool {
+fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, offsets: Range<usize>, state: &[Vec<f32>; 6], force: &mut [[Vec<f32>; 3]; 6], stretch2: Option<f32>) -> bool {
     let (ri, w) = (r as isize, ring.width);
     let a0 = ring.row(ri);
     // Buffer index of the neighbour of column 0 for each forward offset.
@@ -148,7 +155,7 @@ fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, state: &[Vec<f32>; 6]
     let here = blocks6(state, a0, w);
     let (blocks, params) = (w / LANES, r * w..(r + 1) * w);
     let mut over = false;
-    for (o, (b0, out)) in b0.into_iter().zip(force.iter_mut()).enumerate() {
+    for (o, (b0, out)) in b0.into_iter().zip(force.iter_mut()).enumerate().filter(|(o, _)| offsets.contains(o)) {
         let there = blocks6(state, b0, w);
         let p = [&st.rest[o][params.clone()], &st.stiffness[o][params.clone()], &st.damping[o][params.clone()]].map(|s| s.as_chunks::<LANES>().0);
         let [ox, oy, oz] = out;
