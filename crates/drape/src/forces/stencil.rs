@@ -6,10 +6,13 @@
 //! and velocities into a ring of three structure-of-arrays rows; (2) computes
 //! the force of every spring starting in row r, once, at its lower-index end,
 //! for the six forward neighbour offsets (+1, +2, nx−1, nx, nx+1, 2·nx) into
-//! a ring of three force rows; (3) if r is the band's own, sums for each of
-//! its vertices minus its six backward springs (rows r − 2 … r) and plus its
-//! six forward ones, and hands the total to a [`Store`]. Sixteen vertices go
-//! at once; the rings (about 30 KB at 128 columns) stay in the L1 cache.
+//! a ring of force rows per offset, as deep as its backward springs reach
+//! (`DEPTH`; of the two halo rows, only the springs that reach the band);
+//! (3) if r is the band's own, sums for each of its vertices minus its six
+//! backward springs (rows r − 2 … r) and plus its six forward ones, and hands
+//! the total to a [`Store`]. Sixteen vertices go at once; the rings (about
+//! 33 KB at 128 columns, with the spring parameters of a row about the size
+//! of the level-1 data cache, which measurably matters) stay in the L1 cache.
 //!
 //! The arithmetic is [`super::spring_law`], in the order of
 //! [`super::springs::gather`], with no fused multiply–add: a spring's force
@@ -236,7 +239,8 @@ fn finish_row<S: Store>(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, 
     // What makes `sum_block`'s unchecked reads sound: every row has `blocks` blocks.
     assert!(backward.iter().chain(&forward).flatten().all(|row| row.len() == blocks), "force rows are one padded row long");
     for b in 0..blocks {
-        let spring = sum_block(&backward, &forward, b);
+        // SAFETY: b < blocks, the length of every row (asserted above).
+        let spring = unsafe { sum_block(&backward, &forward, b) };
         let (x, v) = ([&xs[b], &ys[b], &zs[b]], [&us[b], &vs[b], &ws[b]]);
         let col = b * LANES;
         let g0 = st.base as usize + r * ring.nx + col;
@@ -260,15 +264,18 @@ fn finish_row<S: Store>(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, 
 /// minus the backward springs' forces seen from their other ends (most
 /// distant first), then the forward springs' (nearest first).
 ///
-/// The caller guarantees b < the length of every row: the 36 reads are not
-/// bounds-checked. (Checked, they cost 4 % of a scene-1 step at 128²: the
-/// compiler cannot hoist the checks of rows it holds in an array.)
+/// The 36 reads are not bounds-checked. (Checked, they cost 4 % of a
+/// scene-1 step at 128²: the compiler cannot hoist the checks of rows it
+/// holds in an array.)
+///
+/// # Safety
+/// `b` must be less than the length of every row in `backward` and `forward`.
 #[inline(always)]
-fn sum_block(backward: &[[&[Lane]; 3]; 6], forward: &[[&[Lane]; 3]; 6], b: usize) -> [Lane; 3] {
+unsafe fn sum_block(backward: &[[&[Lane]; 3]; 6], forward: &[[&[Lane]; 3]; 6], b: usize) -> [Lane; 3] {
     let mut acc = [[0.0f32; LANES]; 3];
     for o in backward {
         for c in 0..3 {
-            // SAFETY: b < every row's length (the caller's assertion).
+            // SAFETY: b < every row's length (the function's contract).
             let f = unsafe { o[c].get_unchecked(b) };
             for l in 0..LANES {
                 acc[c][l] += -f[l];
