@@ -3,6 +3,7 @@
 //! overlaps and self-intersections.
 
 use drape::{Model, State, StepReport};
+use drape_io::checkpoint::RunTotals;
 use drape_io::{Format, OutputDir, Scene};
 
 /// Per-frame facts gathered over a run.
@@ -32,6 +33,9 @@ pub struct RunStats {
     /// Total and kinetic energy at the end [J].
     pub energy: f64,
     pub kinetic: f64,
+    /// The first frame the maxima cover: 0, unless the run was resumed from
+    /// a checkpoint that did not carry the totals before it (version 1).
+    pub covered_from: u32,
 }
 
 impl RunStats {
@@ -49,6 +53,37 @@ impl RunStats {
             s.max_intersections = (s.last_intersections, 0);
         }
         s
+    }
+
+    /// Takes the maxima of the frames before a checkpoint at frame `at`
+    /// into account (`None`: the checkpoint had none, so they cover `at` on).
+    pub fn continue_from(&mut self, at: u32, before: Option<&RunTotals>) {
+        let Some(t) = before else {
+            self.covered_from = at;
+            // `new` counted the state it was given, which is frame `at`.
+            self.max_intersections.1 = at as u64;
+            return;
+        };
+        self.max_strain = self.max_strain.max(t.max_strain);
+        self.max_contacts = self.max_contacts.max(t.max_contacts);
+        self.max_penetration = self.max_penetration.max(t.max_penetration);
+        self.max_still_inside = self.max_still_inside.max(t.max_still_inside);
+        self.max_marble_pairs = self.max_marble_pairs.max(t.max_marble_pairs);
+        // The totals already count frame `at`, the state `new` was given.
+        self.max_intersections = (t.max_intersections as usize, t.max_intersections_frame);
+    }
+
+    /// The maxima so far, for a checkpoint.
+    pub fn totals(&self) -> RunTotals {
+        RunTotals {
+            max_strain: self.max_strain,
+            max_contacts: self.max_contacts,
+            max_penetration: self.max_penetration,
+            max_still_inside: self.max_still_inside,
+            max_marble_pairs: self.max_marble_pairs,
+            max_intersections: self.max_intersections.0 as u64,
+            max_intersections_frame: self.max_intersections.1,
+        }
     }
 
     /// Records a frame; returns its one-line facts for the progress output
@@ -130,6 +165,12 @@ pub fn summary(scene: &Scene, format: Format, out: &OutputDir, t: &RunStats, wal
         scene.solver.integrator.name()
     );
     println!("wall time {:.2} s, {:.0} steps/s", wall, steps as f64 / wall.max(1e-9));
+    if first > 0 {
+        println!("{}", match t.covered_from {
+            0 => format!("maxima below over all frames 0..={}", timing.frames),
+            from => format!("maxima below over frames {from}..={} only: the checkpoint is from a drape that did not keep them", timing.frames),
+        });
+    }
     println!("max strain {:.2} %, energy at the end {:.6} J (kinetic {:.6} J)", t.max_strain * 100.0, t.energy, t.kinetic);
     for line in t.extra_lines() {
         println!("{line}");

@@ -86,6 +86,6 @@ pub fn resume(args: ResumeArgs) -> Result<(), Failure> {
     let start = Instant::now();
     let exporter = resumed_exporter(format, Layout::of(&scene.model), scene.timing.fps, ckpt.kept_frames);
     let mut session = Session { scene: &scene, run, out: &mut out, quiet: args.quiet, interrupt: &interrupt, observer: &mut NoObserver, profile: false };
-    let outcome = session.simulate(ckpt.state, ckpt.frame, exporter);
+    let outcome = session.simulate(ckpt.state, ckpt.frame, ckpt.totals.as_ref(), exporter);
     run::finish(outcome, &scene, run, &mut out, args.quiet, start, ckpt.frame)
 }

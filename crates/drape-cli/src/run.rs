@@ -112,7 +112,7 @@ pub fn run(args: RunArgs) -> Result<(), Failure> {
     let exporter = export::exporter(format, Layout::of(&scene.model), scene.timing.fps);
     let mut film = Film(film);
     let mut session = Session { scene: &scene, run, out: &mut out, quiet: args.quiet, interrupt: &interrupt, observer: &mut film, profile: args.profile };
-    let outcome = session.simulate(State::new(&scene.model), 0, exporter);
+    let outcome = session.simulate(State::new(&scene.model), 0, None, exporter);
     finish(outcome, &scene, run, &mut out, args.quiet, start, 0)
 }
 

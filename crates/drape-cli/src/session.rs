@@ -9,7 +9,7 @@ use crate::report::RunStats;
 use std::time::Instant;
 use anyhow::anyhow;
 use drape::{Model, Solver, State};
-use drape_io::checkpoint::{CHECKPOINT_FILE_NAME, CheckpointView, RunSettings, fingerprint};
+use drape_io::checkpoint::{CHECKPOINT_FILE_NAME, CheckpointView, RunSettings, RunTotals, fingerprint};
 use drape_io::{Exporter, OutputDir, Scene};
 
 /// Something that sees every frame of a run besides the exporter (the
@@ -53,8 +53,9 @@ pub enum Outcome {
 
 impl Session<'_> {
     /// Goes on from `state`, which is at frame `at`: frame 0 (a new run,
-    /// whose frame 0 is exported first) or a checkpoint's frame.
-    pub fn simulate(&mut self, mut state: State, at: u32, mut exporter: Box<dyn Exporter>) -> anyhow::Result<Outcome> {
+    /// whose frame 0 is exported first) or a checkpoint's frame, with the
+    /// run's totals up to it (`None` from an old checkpoint).
+    pub fn simulate(&mut self, mut state: State, at: u32, before: Option<&RunTotals>, mut exporter: Box<dyn Exporter>) -> anyhow::Result<Outcome> {
         let (scene, run) = (self.scene, self.run);
         let (model, t) = (&scene.model, scene.timing);
         let model_fingerprint = fingerprint(scene);
@@ -67,8 +68,11 @@ impl Session<'_> {
         }
         let progress = Progress::resumed(at as u64, run.frames as u64, self.quiet);
         let mut stats = RunStats::new(model, &state, run.check_intersections);
+        if at > 0 {
+            stats.continue_from(at, before);
+        }
         let first_step = state.step;
-        let checkpoint = |out: &mut OutputDir, frame: u32, state: &State, exporter: &dyn Exporter| {
+        let checkpoint = |out: &mut OutputDir, frame: u32, state: &State, exporter: &dyn Exporter, totals: &RunTotals| {
             let view = CheckpointView {
                 drape_version: env!("CARGO_PKG_VERSION"),
                 source: &scene.source,
@@ -77,11 +81,12 @@ impl Session<'_> {
                 frame,
                 state,
                 kept_frames: exporter.kept_frames(),
+                totals: Some(totals),
             };
             out.write(CHECKPOINT_FILE_NAME, |w| view.write(w))
         };
         if self.interrupt.requested() && at < run.frames {
-            checkpoint(self.out, at, &state, exporter.as_ref())?;
+            checkpoint(self.out, at, &state, exporter.as_ref(), &stats.totals())?;
             return Ok(Outcome::Interrupted { frame: at });
         }
         for frame in at + 1..=run.frames {
@@ -101,12 +106,12 @@ impl Session<'_> {
             let every = run.checkpoint_every;
             let due = every > 0 && (frame % every == 0 || frame == run.frames);
             if due {
-                checkpoint(self.out, frame, &state, exporter.as_ref())?;
+                checkpoint(self.out, frame, &state, exporter.as_ref(), &stats.totals())?;
             }
             if self.interrupt.requested() && frame < run.frames {
                 progress.finish();
                 if !due {
-                    checkpoint(self.out, frame, &state, exporter.as_ref())?;
+                    checkpoint(self.out, frame, &state, exporter.as_ref(), &stats.totals())?;
                 }
                 return Ok(Outcome::Interrupted { frame });
             }

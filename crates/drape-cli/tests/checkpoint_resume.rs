@@ -82,6 +82,42 @@ fn fifty_frames_and_a_resume_for_fifty_equal_a_hundred_straight() {
     assert!(stderr(&o).contains("holds the checkpoint of an earlier run: continue it with `drape resume split`"), "{}", stderr(&o));
 }
 
+/// The summary's maxima (strain, contacts, marble overlaps,
+/// self-intersections and their frame) after a resume cover the whole run:
+/// the checkpoint carries them. From a version-1 checkpoint, which does not,
+/// the summary says they cover only the resumed frames.
+#[test]
+fn a_resumed_runs_summary_covers_every_frame() {
+    let dir = scratch("resume-summary");
+    std::fs::write(dir.join("busy.toml"), BUSY).unwrap();
+    let maxima = |o: &std::process::Output| -> Vec<String> {
+        stdout(o).lines().filter(|l| l.starts_with("max strain") || l.starts_with("contacts:") || l.starts_with("marbles:") || l.starts_with("self-intersecting")).map(str::to_string).collect()
+    };
+    let straight = drape(&dir, &["run", "busy.toml", "--frames", "60", "--check-intersections", "--out", "straight"]);
+    ok(&straight);
+    let want = maxima(&straight);
+    assert_eq!(want.len(), 4, "{}", stdout(&straight));
+    ok(&drape(&dir, &["run", "busy.toml", "--frames", "30", "--check-intersections", "--checkpoint-every", "30", "--out", "split", "-q"]));
+    let checkpoint = dir.join("split").join(CHECKPOINT_FILE_NAME);
+    let old = std::fs::read(&checkpoint).unwrap();
+    let o = drape(&dir, &["resume", "split", "--frames", "60"]);
+    ok(&o);
+    assert!(stdout(&o).contains("maxima below over all frames 0..=60"), "{}", stdout(&o));
+    assert_eq!(maxima(&o), want, "resumed:\n{}\nstraight:\n{}", stdout(&o), stdout(&straight));
+    // The same checkpoint as drape wrote it before run totals existed.
+    let mut c = Checkpoint::read(&old).unwrap();
+    assert!(c.totals.is_some());
+    c.totals = None;
+    let mut v1 = Vec::new();
+    c.write(&mut v1).unwrap();
+    assert_eq!(u32::from_le_bytes(v1[8..12].try_into().unwrap()), 1);
+    std::fs::write(&checkpoint, v1).unwrap();
+    let o = drape(&dir, &["resume", "split", "--frames", "60"]);
+    ok(&o);
+    assert!(stdout(&o).contains("maxima below over frames 30..=60 only: the checkpoint is from a drape that did not keep them"), "{}", stdout(&o));
+    assert_same_frames(&dir.join("straight"), &dir.join("split"), 60, "obj");
+}
+
 #[test]
 fn a_glb_of_a_mesh_cloth_resumes_to_the_same_bytes_without_its_files() {
     let dir = scratch("resume-glb");
@@ -124,10 +160,10 @@ fn corrupt_truncated_foreign_and_other_version_checkpoints_are_refused() {
     let mut flipped = good.clone();
     flipped[good.len() - 20] ^= 0x10;
     assert_eq!(resume_fails(&dir, &flipped), "error: o/checkpoint.drape: corrupt: its content does not match its checksum\n");
-    let mut v2 = good.clone();
-    v2[8] = 2;
-    let e = resume_fails(&dir, &v2);
-    assert!(e.starts_with("error: o/checkpoint.drape: checkpoint format version 2, but this drape ("), "{e}");
+    let mut v3 = good.clone();
+    v3[8] = 3;
+    let e = resume_fails(&dir, &v3);
+    assert!(e.starts_with("error: o/checkpoint.drape: checkpoint format version 3, but this drape ("), "{e}");
     let e = resume_fails(&dir, b"[[cloth]]\n");
     assert_eq!(e, "error: o/checkpoint.drape: not a drape checkpoint (it does not start with `DRAPECKP`)\n");
     // A well-formed checkpoint whose model is not what this drape builds.

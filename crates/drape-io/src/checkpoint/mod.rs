@@ -1,14 +1,14 @@
 //! Checkpoints: the full state of a run, written atomically into its output
 //! folder, from which `drape resume` continues bit-for-bit.
 //!
-//! # Format (version 1)
+//! # Format (version 2; version 1 is read too)
 //!
 //! A binary file, little-endian throughout:
 //!
 //! | bytes | content |
 //! |---|---|
 //! | 8 | magic `DRAPECKP` |
-//! | 4 | format version, `u32` (1) |
+//! | 4 | format version, `u32` (2; 1 for a file without run totals) |
 //! | 8 | payload length in bytes, `u64` |
 //! | payload | see below |
 //! | 8 | FNV-1a 64 hash of the payload, `u64` |
@@ -22,15 +22,19 @@
 //! the frame the state is at (`u32`); the state: time (`f64`), step (`u64`),
 //! vertex count n (`u64`), n positions and n velocities (3 × `f32` each);
 //! the frames an exporter keeps in memory (the GLB's: `u64` count, then n
-//! positions per frame).
+//! positions per frame); version 2 only, the run's totals so far
+//! ([`RunTotals`]: strain and penetration as `f32` bits in a `u32`, the
+//! counts as `u32`, the self-intersection maximum and its frame as `u64`).
 //!
 //! Every count is checked against the bytes left before anything is
 //! allocated, so a corrupt file is an error, never a huge allocation.
 
 mod bytes;
 mod fingerprint;
+mod totals;
 
 pub use fingerprint::{Fnv, fingerprint};
+pub use totals::RunTotals;
 
 use crate::export::Format;
 use crate::scene::SceneSource;
@@ -44,8 +48,10 @@ use thiserror::Error;
 pub const CHECKPOINT_FILE_NAME: &str = "checkpoint.drape";
 /// The first 8 bytes of every checkpoint.
 pub const MAGIC: &[u8; 8] = b"DRAPECKP";
-/// The format version this drape writes and reads.
-pub const VERSION: u32 = 1;
+/// The format version this drape writes (a checkpoint with run totals).
+pub const VERSION: u32 = 2;
+/// The oldest format version this drape reads (no run totals).
+pub const OLDEST_VERSION: u32 = 1;
 
 /// How the run was asked to go; a resumed run goes on the same way.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -73,6 +79,8 @@ pub struct Checkpoint {
     pub state: State,
     /// Frames 0..=frame for exporters that keep them in memory (GLB), else empty.
     pub kept_frames: Vec<Vec<Vec3>>,
+    /// The run's statistics up to `frame`; `None` from a version-1 file.
+    pub totals: Option<RunTotals>,
 }
 
 /// Why a checkpoint cannot be read.
@@ -80,7 +88,7 @@ pub struct Checkpoint {
 pub enum CheckpointError {
     #[error("not a drape checkpoint (it does not start with `DRAPECKP`)")]
     NotACheckpoint,
-    #[error("checkpoint format version {found}, but this drape ({}) reads version {VERSION} only; resume with the drape that wrote it", env!("CARGO_PKG_VERSION"))]
+    #[error("checkpoint format version {found}, but this drape ({}) reads versions {OLDEST_VERSION} to {VERSION} only; resume with the drape that wrote it", env!("CARGO_PKG_VERSION"))]
     Version { found: u32 },
     #[error("truncated: the file ends in the middle of {what}")]
     Truncated { what: &'static str },
@@ -118,6 +126,8 @@ pub struct CheckpointView<'a> {
     pub frame: u32,
     pub state: &'a State,
     pub kept_frames: &'a [Vec<Vec3>],
+    /// Written as version 2 with them, as version 1 without.
+    pub totals: Option<&'a RunTotals>,
 }
 
 impl Checkpoint {
@@ -130,6 +140,7 @@ impl Checkpoint {
             frame: self.frame,
             state: &self.state,
             kept_frames: &self.kept_frames,
+            totals: self.totals.as_ref(),
         }
     }
 
@@ -145,8 +156,9 @@ impl CheckpointView<'_> {
     pub fn write(&self, w: &mut impl Write) -> io::Result<()> {
         let mut measure = Encoder::new(io::sink());
         self.payload(&mut measure)?;
+        let version = if self.totals.is_some() { VERSION } else { OLDEST_VERSION };
         w.write_all(MAGIC)?;
-        w.write_all(&VERSION.to_le_bytes())?;
+        w.write_all(&version.to_le_bytes())?;
         w.write_all(&measure.len.to_le_bytes())?;
         self.payload(&mut Encoder::new(&mut *w))?;
         w.write_all(&measure.hash.finish().to_le_bytes())
@@ -178,6 +190,9 @@ impl CheckpointView<'_> {
         for f in self.kept_frames {
             e.vec3s(f)?;
         }
+        if let Some(t) = self.totals {
+            t.encode(e)?;
+        }
         Ok(())
     }
 }
@@ -190,7 +205,7 @@ impl Checkpoint {
         }
         let mut d = Decoder::new(&bytes[MAGIC.len()..]);
         let found = d.u32("the header")?;
-        if found != VERSION {
+        if !(OLDEST_VERSION..=VERSION).contains(&found) {
             return Err(CheckpointError::Version { found });
         }
         let len = d.u64("the header")?;
@@ -205,11 +220,11 @@ impl Checkpoint {
         if h.finish() != sum {
             return Err(CheckpointError::Corrupt);
         }
-        let c = Self::decode(&mut Decoder::new(body))?;
+        let c = Self::decode(&mut Decoder::new(body), found)?;
         Ok(c)
     }
 
-    fn decode(d: &mut Decoder<'_>) -> Result<Checkpoint, CheckpointError> {
+    fn decode(d: &mut Decoder<'_>, version: u32) -> Result<Checkpoint, CheckpointError> {
         let drape_version = d.str("the drape version")?;
         let (name, label, text) = (d.str("the scene name")?, d.str("the scene label")?, d.str("the scene text")?);
         let n = d.count(16, "the scene's files")?;
@@ -241,6 +256,7 @@ impl Checkpoint {
         let velocities = d.vec3s(n, "the velocities")?;
         let k = d.count(n.saturating_mul(12), "the kept frames")?;
         let kept_frames = (0..k).map(|_| d.vec3s(n, "the kept frames")).collect::<Result<Vec<_>, _>>()?;
+        let totals = if version >= 2 { Some(RunTotals::decode(d)?) } else { None };
         if d.remaining() != 0 {
             return Err(CheckpointError::Invalid(format!("{} unread bytes at the end of the data", d.remaining())));
         }
@@ -258,6 +274,7 @@ impl Checkpoint {
             frame,
             state: State { positions, velocities, time, step },
             kept_frames,
+            totals,
         })
     }
 }

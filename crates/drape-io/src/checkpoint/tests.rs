@@ -10,6 +10,7 @@ fn sample() -> Checkpoint {
         frame: 50,
         state: State { positions: p.clone(), velocities: vec![Vec3::X, Vec3::new(1e-30, 5.0, -7.0)], time: 50.0 / 30.0, step: 4000 },
         kept_frames: vec![p.clone(), p],
+        totals: Some(RunTotals { max_strain: 0.25, max_contacts: 7, max_penetration: 3.5e-3, max_still_inside: 0, max_marble_pairs: 12, max_intersections: 3, max_intersections_frame: 41 }),
     }
 }
 
@@ -61,10 +62,11 @@ fn every_flipped_byte_is_an_error() {
 #[test]
 fn other_versions_and_other_files_are_named() {
     let mut b = bytes(&sample());
-    b[8..12].copy_from_slice(&2u32.to_le_bytes());
+    b[8..12].copy_from_slice(&3u32.to_le_bytes());
     let e = Checkpoint::read(&b).unwrap_err();
-    assert_eq!(e, CheckpointError::Version { found: 2 });
-    assert!(e.to_string().starts_with("checkpoint format version 2, but this drape ("), "{e}");
+    assert_eq!(e, CheckpointError::Version { found: 3 });
+    assert!(e.to_string().starts_with("checkpoint format version 3, but this drape ("), "{e}");
+    assert!(e.to_string().contains("reads versions 1 to 2"), "{e}");
     assert_eq!(Checkpoint::read(b"v 0 0 0\nf 1 2 3\n").unwrap_err(), CheckpointError::NotACheckpoint);
 }
 
@@ -102,9 +104,10 @@ fn e_bytes(e: Encoder<Vec<u8>>) -> Vec<u8> {
 fn fuzz_checkpoint_read_flag_byte_other_than_0_or_1_is_invalid() {
     let c = sample();
     let b = bytes(&c);
-    // The flag is the byte before the 4-byte frame index that precedes time, step and count.
+    // The flag is the byte before the 4-byte frame index that precedes time,
+    // step and count, the state, the kept frames and the 36 bytes of run totals.
     let n = c.state.positions.len();
-    let tail = 4 + 8 + 8 + 8 + 24 * n + 8 + 12 * n * c.kept_frames.len() + 8;
+    let tail = 4 + 8 + 8 + 8 + 24 * n + 8 + 12 * n * c.kept_frames.len() + 36 + 8;
     let at = b.len() - tail - 1;
     assert_eq!(b[at], 1, "the flag of the sample is set");
     let mut payload = b[20..b.len() - 8].to_vec();
@@ -115,4 +118,37 @@ fn fuzz_checkpoint_read_flag_byte_other_than_0_or_1_is_invalid() {
     h.write(&payload);
     framed.extend_from_slice(&h.finish().to_le_bytes());
     assert_eq!(Checkpoint::read(&framed).unwrap_err(), CheckpointError::Invalid("the self-intersection flag is 255, not 0 or 1".into()));
+}
+
+/// A checkpoint without run totals (what drape wrote before they existed) is
+/// version 1, reads back with none, and writes back to the same bytes; one
+/// with them is version 2 and its totals survive the trip.
+#[test]
+fn version_1_has_no_run_totals_and_version_2_keeps_them() {
+    let mut old = sample();
+    old.totals = None;
+    let b = bytes(&old);
+    assert_eq!(u32::from_le_bytes(b[8..12].try_into().unwrap()), 1);
+    let back = Checkpoint::read(&b).unwrap();
+    assert_eq!(back, old);
+    assert_eq!(bytes(&back), b);
+    let new = sample();
+    let b2 = bytes(&new);
+    assert_eq!(u32::from_le_bytes(b2[8..12].try_into().unwrap()), VERSION);
+    assert_eq!(b2.len(), b.len() + 36, "seven fields: five of 4 bytes, two of 8");
+    assert_eq!(Checkpoint::read(&b2).unwrap().totals, new.totals);
+    // A version-1 payload under a version-2 header lacks the totals.
+    let mut relabelled = b.clone();
+    relabelled[8..12].copy_from_slice(&2u32.to_le_bytes());
+    assert_eq!(Checkpoint::read(&relabelled).unwrap_err(), CheckpointError::Truncated { what: "the run totals" });
+}
+
+#[test]
+fn non_finite_run_totals_are_refused() {
+    for (strain, depth) in [(f32::NAN, 0.0), (0.1, f32::INFINITY), (0.1, -1e-3)] {
+        let mut c = sample();
+        c.totals = c.totals.map(|t| RunTotals { max_strain: strain, max_penetration: depth, ..t });
+        let e = Checkpoint::read(&bytes(&c)).unwrap_err();
+        assert!(matches!(e, CheckpointError::Invalid(ref m) if m.starts_with("the run totals")), "{strain} {depth}: {e}");
+    }
 }
