@@ -3,12 +3,14 @@
 use super::SceneFiles;
 use super::convert::{Failure, field, rotation_degrees, v3};
 use super::schema::{ColliderSection, PoseSection, ResponseName, ShapeName};
-use crate::mesh::parse_obj;
+use crate::mesh::cloth_mesh;
 use drape::collide::{Collider, ColliderMotion, MeshShape, Pose, PoseKeyframe, Response, Shape};
 use glam::Vec3;
 use std::sync::Arc;
 
-pub fn collider(c: &ColliderSection, i: usize, files: &dyn SceneFiles) -> Result<Collider, Failure> {
+/// The collider of section `c` (the i-th); what the repair of its mesh
+/// changed goes to `warnings`, one line each.
+pub fn collider(c: &ColliderSection, i: usize, files: &dyn SceneFiles, warnings: &mut Vec<String>) -> Result<Collider, Failure> {
     let p = format!("collider[{i}]");
     let lengths: [(&str, Vec<f32>); 5] = [
         ("radius", c.radius.into_iter().collect()),
@@ -20,7 +22,7 @@ pub fn collider(c: &ColliderSection, i: usize, files: &dyn SceneFiles) -> Result
     for (key, values) in &lengths {
         super::cloth::within_range(format!("{p}.{key}"), values)?;
     }
-    let shape = shape(c, &p, files)?;
+    let shape = shape(c, &p, files, warnings)?;
     let motion = motion(c, &p)?;
     let response = match (c.response.unwrap_or_default(), c.mu) {
         (ResponseName::Friction, None) => return Err(field(&p, "`response = \"friction\"` needs the friction coefficient `mu`")),
@@ -45,7 +47,7 @@ fn response_name(r: ResponseName) -> &'static str {
     }
 }
 
-fn shape(c: &ColliderSection, p: &str, files: &dyn SceneFiles) -> Result<Shape, Failure> {
+fn shape(c: &ColliderSection, p: &str, files: &dyn SceneFiles, warnings: &mut Vec<String>) -> Result<Shape, Failure> {
     let kind = c.shape;
     let given = [("radius", c.radius.is_some()), ("half_height", c.half_height.is_some()), ("half_extents", c.half_extents.is_some()), ("mesh", c.mesh.is_some())];
     let needs: &[&str] = match kind {
@@ -74,7 +76,12 @@ fn shape(c: &ColliderSection, p: &str, files: &dyn SceneFiles) -> Result<Shape, 
             let path = c.mesh.as_deref().unwrap_or_default();
             let key = format!("{p}.mesh");
             let (label, text) = files.read(path).map_err(|e| field(&key, format!("cannot read the mesh file `{path}`: {e}")))?;
-            let mesh = parse_obj(&label, &text).map_err(|error| Failure::Mesh { path: key.clone(), error })?;
+            // The cloth meshes' repair: exact duplicates (split at UV seams or
+            // hard edges, which would leave the surface open) merged,
+            // zero-area and repeated triangles dropped, stray vertices too.
+            let repaired = cloth_mesh(&label, &text).map_err(|error| Failure::Mesh { path: key.clone(), error })?;
+            warnings.extend(repaired.warnings.iter().map(|w| format!("{w} (the mesh of {key})")));
+            let mesh = repaired.mesh;
             let shape = MeshShape::new(mesh.positions, mesh.triangles, &key)
                 .map_err(|e| field(&key, format!("{label}: {}", super::model_error_message(&e))))?;
             Shape::Mesh(Arc::new(shape))

@@ -11,7 +11,11 @@ const TETRA: &str = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4
 const OPEN: &str = "v 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nv 0 1 0\nv 1 1 0\nv 1 1 1\nv 0 1 1\n\
                     f 1 2 3 4\nf 1 5 6 2\nf 2 6 7 3\nf 3 7 8 4\nf 4 8 5 1\n";
 const BAD_INDEX: &str = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 5\n";
-const FILES: EmbeddedFiles = EmbeddedFiles { files: &[("tetra.obj", TETRA), ("cup.obj", OPEN), ("bad.obj", BAD_INDEX)] };
+/// The closed tetrahedron as flat-shaded exports write it: every face with
+/// vertices of its own (12 vertices at 4 places), plus a zero-area face.
+const SPLIT_TETRA: &str = "v 0 0 0\nv 0 1 0\nv 1 0 0\nv 0 0 0\nv 1 0 0\nv 0 0 1\nv 0 0 0\nv 0 0 1\nv 0 1 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n\
+                           f 1 2 3\nf 4 5 6\nf 7 8 9\nf 10 11 12\nf 1 3 10\n";
+const FILES: EmbeddedFiles = EmbeddedFiles { files: &[("tetra.obj", TETRA), ("cup.obj", OPEN), ("bad.obj", BAD_INDEX), ("split.obj", SPLIT_TETRA)] };
 const CLOTH: &str = "[[cloth]]\ngrid = { width = 1.0, height = 1.0, nx = 6, ny = 6, origin = [-0.5, 2.0, 0.5] }\n";
 
 fn load(extra: &str) -> Result<Scene, SceneError> {
@@ -105,6 +109,25 @@ fn collider_errors_name_the_key() {
     assert!(e.starts_with("s.toml:5:24: collider[0].pose.translation: expected at most 1e5 m"), "{e}");
     let e = error("[[collider]]\nshape = \"plane\"\nkeyframes = [{ time = 1 }, { time = 0.5 }]\n");
     assert!(e.starts_with("s.toml:5:37: collider[0].keyframes[1].time: expected a time later than"), "{e}");
+}
+
+/// A collider mesh split at its edges is repaired like a cloth mesh (exact
+/// duplicates merged, zero-area triangles dropped), with the warnings naming
+/// the collider; unrepaired it would be an open surface and refused.
+#[test]
+fn collider_meshes_split_at_their_edges_are_repaired_with_warnings() {
+    let s = load("[[collider]]\nshape = \"mesh\"\nmesh = \"split.obj\"\n").unwrap();
+    let Shape::Mesh(m) = s.model.colliders[0].shape() else { panic!("a mesh collider") };
+    let whole = load("[[collider]]\nshape = \"mesh\"\nmesh = \"tetra.obj\"\n").unwrap();
+    let Shape::Mesh(w) = whole.model.colliders[0].shape() else { panic!("a mesh collider") };
+    assert_eq!(m.bounds(), w.bounds());
+    for p in [Vec3::new(0.1, 0.1, 0.1), Vec3::new(0.5, 0.5, 0.5), Vec3::new(-0.2, 0.3, 0.1)] {
+        let (a, b) = (s.model.colliders[0].project(p, 0.0), whole.model.colliders[0].project(p, 0.0));
+        assert_eq!((a.inside, a.point), (b.inside, b.point), "at {p}");
+    }
+    assert_eq!(s.warnings.len(), 2, "{:?}", s.warnings);
+    assert_eq!(s.warnings[0], "split.obj (built in):4: merged 8 vertices into an earlier vertex at exactly the same place (first: vertex 4 = vertex 1) (the mesh of collider[0].mesh)");
+    assert!(s.warnings[1].starts_with("split.obj (built in):17: dropped 1 triangles of zero area") && s.warnings[1].ends_with("(the mesh of collider[0].mesh)"), "{}", s.warnings[1]);
 }
 
 #[test]

@@ -104,7 +104,7 @@ pub fn convert(file: &SceneFile, files: &dyn SceneFiles) -> Result<Converted, Fa
         builder = builder.cloth(cloth.spec);
     }
     for (i, c) in file.collider.iter().enumerate() {
-        builder = builder.collider(super::collider::collider(c, i, files)?);
+        builder = builder.collider(super::collider::collider(c, i, files, &mut warnings)?);
     }
     builder = builder.self_collision(super::self_collision::settings(file.self_collision.as_ref())?);
     Ok(Converted { builder, solver, timing, size, warnings })
