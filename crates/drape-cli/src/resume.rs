@@ -4,7 +4,7 @@
 //! have the fingerprint the checkpoint recorded.
 
 use crate::interrupt::Interrupt;
-use crate::session::{NoObserver, Session};
+use crate::session::Session;
 use crate::{Failure, budget, run};
 use anyhow::{Context, anyhow};
 use clap::Args;
@@ -32,6 +32,13 @@ pub struct ResumeArgs {
     /// Skip the disk and memory guard rails (see `drape run --force`).
     #[arg(long)]
     pub force: bool,
+    /// Also render the whole run into FILE, as `drape run --render` does:
+    /// the frames before the checkpoint are read back from the run folder
+    /// (or, for GLB, from the checkpoint), the rest as they are simulated.
+    #[arg(long, value_name = "FILE")]
+    pub render: Option<PathBuf>,
+    #[command(flatten)]
+    pub picture: crate::picture::PictureArgs,
 }
 
 pub fn resume(args: ResumeArgs) -> Result<(), Failure> {
@@ -70,6 +77,10 @@ pub fn resume(args: ResumeArgs) -> Result<(), Failure> {
     if ckpt.kept_frames.len() != kept || ckpt.kept_frames.iter().any(|f| f.len() != scene.model.vertex_count()) {
         return Err(Failure::Input(anyhow!("{label}: invalid: it keeps {} frames for {} output at frame {}", ckpt.kept_frames.len(), format.name(), ckpt.frame)));
     }
+    let mut film = crate::run_film::RunFilm::prepare(args.render.as_deref(), &args.picture, &scene, args.quiet).map_err(Failure::Input)?;
+    if let Some(film) = &mut film {
+        earlier_frames(film, &args.dir, &scene, format, &ckpt).map_err(Failure::Input)?;
+    }
     let interrupt = Interrupt::install().context("cannot install the Ctrl-C handler").map_err(Failure::Run)?;
     let mut out = OutputDir::prepare(&args.dir).map_err(Failure::input)?;
     out.remove_stale_temporaries();
@@ -85,7 +96,31 @@ pub fn resume(args: ResumeArgs) -> Result<(), Failure> {
     let run = RunSettings { frames, ..ckpt.run };
     let start = Instant::now();
     let exporter = resumed_exporter(format, Layout::of(&scene.model), scene.timing.fps, ckpt.kept_frames);
-    let mut session = Session { scene: &scene, run, out: &mut out, quiet: args.quiet, interrupt: &interrupt, observer: &mut NoObserver, profile: false };
+    let mut film = run::Film(film);
+    let mut session = Session { scene: &scene, run, out: &mut out, quiet: args.quiet, interrupt: &interrupt, observer: &mut film, profile: false };
     let outcome = session.simulate(ckpt.state, ckpt.frame, ckpt.totals.as_ref(), exporter);
     run::finish(outcome, &scene, run, &mut out, args.quiet, start, ckpt.frame)
+}
+
+/// Hands the film frames 0..=the checkpoint's, read back from the run folder
+/// (or the checkpoint's kept frames, for GLB), at the times the solver gave
+/// them: the same sums of step lengths, so moving colliders are posed alike.
+fn earlier_frames(film: &mut crate::run_film::RunFilm, dir: &std::path::Path, scene: &drape_io::Scene, format: Format, ckpt: &Checkpoint) -> anyhow::Result<()> {
+    let t = scene.timing;
+    let dt = (t.frame_dt() / t.substeps.max(1) as f32) as f64;
+    let n = scene.model.vertex_count();
+    let mut time = 0.0f64;
+    for k in 0..=ckpt.frame as usize {
+        if k > 0 {
+            for _ in 0..t.substeps.max(1) {
+                time += dt;
+            }
+        }
+        let positions = match format {
+            Format::Glb => ckpt.kept_frames[k].clone(),
+            f => drape_io::export::read_frame_positions(dir, k, f, n).map_err(|e| anyhow!("--render needs every frame of the run: {e}"))?,
+        };
+        film.push_positions(time, positions);
+    }
+    Ok(())
 }

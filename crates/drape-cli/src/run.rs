@@ -147,7 +147,7 @@ fn interrupted_message(dir: &Path, frame: u32, frames: u32) -> String {
 }
 
 /// The `--render` film, if any, as the session's frame observer.
-struct Film(Option<crate::run_film::RunFilm>);
+pub(crate) struct Film(pub Option<crate::run_film::RunFilm>);
 
 impl FrameObserver for Film {
     fn frame(&mut self, state: &State) {

@@ -41,6 +41,11 @@ impl RunFilm {
         self.recording.push(state);
     }
 
+    /// Keeps a frame simulated before: its time [s] and positions [m].
+    pub fn push_positions(&mut self, time: f64, positions: Vec<glam::Vec3>) {
+        self.recording.frames.push(drape_render::film::Frame { time, positions });
+    }
+
     /// Renders the kept frames into the file.
     pub fn finish(self, model: &Model) -> anyhow::Result<()> {
         let start = Instant::now();

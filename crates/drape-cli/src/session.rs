@@ -21,16 +21,6 @@ pub trait FrameObserver {
     fn finish(&mut self, model: &Model) -> anyhow::Result<()>;
 }
 
-/// Sees nothing.
-pub struct NoObserver;
-
-impl FrameObserver for NoObserver {
-    fn frame(&mut self, _: &State) {}
-    fn finish(&mut self, _: &Model) -> anyhow::Result<()> {
-        Ok(())
-    }
-}
-
 /// One run, new or resumed.
 pub struct Session<'a> {
     pub scene: &'a Scene,

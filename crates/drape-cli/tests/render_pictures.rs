@@ -94,3 +94,35 @@ fn an_mp4_is_written_through_ffmpeg_when_it_is_installed() {
     assert!(bytes.len() > 100 && &bytes[4..8] == b"ftyp", "an MP4 starts with its ftyp box");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `drape resume --render` films the whole run: the frames before the
+/// checkpoint read back from the run folder (OBJ, PLY) or the checkpoint
+/// (GLB), the rest as they are simulated — the very pictures of a straight
+/// `drape run --render`.
+#[test]
+fn a_resumed_run_renders_the_film_of_the_whole_run() {
+    let dir = scratch("resume-render");
+    let out = drape(&dir, &["run", "drape-on-sphere", "--frames", "6", "--out", "straight", "--render", "straight.gif", "--size", "64x48", "-q"]);
+    if no_adapter_here(&out) {
+        return;
+    }
+    assert!(out.status.success(), "{}", log(&out));
+    let want = gif_frames(&dir.join("straight.gif"));
+    assert_eq!(want.len(), 7);
+    for format in ["obj", "ply", "glb"] {
+        let split = format!("split-{format}");
+        let out = drape(&dir, &["run", "drape-on-sphere", "--frames", "3", "--format", format, "--checkpoint-every", "3", "--out", &split, "-q"]);
+        assert!(out.status.success(), "{format}: {}", log(&out));
+        let film = format!("{format}.gif");
+        let out = drape(&dir, &["resume", &split, "--frames", "6", "--render", &film, "--size", "64x48", "-q"]);
+        assert!(out.status.success(), "{format}: {}", log(&out));
+        assert!(gif_frames(&dir.join(&film)) == want, "{format}: the resumed run's film differs from the straight run's");
+    }
+    // Without an earlier frame there is no film of the whole run.
+    std::fs::remove_file(dir.join("split-obj/frame_0001.obj")).unwrap();
+    let out = drape(&dir, &["resume", "split-obj", "--frames", "8", "--render", "x.gif", "--size", "64x48", "-q"]);
+    assert_eq!(out.status.code(), Some(2), "{}", log(&out));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--render needs every frame of the run: split-obj/frame_0001.obj: cannot read frame 1"), "{}", log(&out));
+    assert!(!dir.join("x.gif").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}

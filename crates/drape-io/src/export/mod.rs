@@ -7,12 +7,14 @@ mod glb;
 mod obj_frames;
 mod output_dir;
 mod ply;
+mod read_back;
 mod size;
 
 pub use glb::{GLB_FILE_NAME, GlbExporter, glb_json};
 pub use obj_frames::ObjExporter;
 pub use output_dir::OutputDir;
 pub use ply::PlyExporter;
+pub use read_back::read_frame_positions;
 pub use size::{MeshCounts, checkpoint_bytes, output_bytes};
 
 use crate::error::ExportError;
