@@ -51,8 +51,11 @@ impl<'m> StepContacts<'m> {
         for (k, (c, f)) in colliders.iter().zip(sc.stack).enumerate().take(STACK_FRAMES) {
             sc.bounds[k] = c.shape().bounding_ball().map(|(centre, r)| (f.world(centre), (r + c.thickness()).powi(2)));
         }
-        if let ([c], Shape::Sphere { radius }, Some(centre)) = (colliders, colliders[0].shape(), sc.stack[0].fixed_translation()) {
-            sc.sphere = Some(SphereBlock { centre: centre.to_array(), radius: *radius, thickness: c.thickness(), response: c.response(), passes: sc.passes });
+        if let [c] = colliders
+            && let Shape::Sphere { radius } = c.shape()
+            && let Some(centre) = sc.stack[0].fixed_translation()
+        {
+            sc.sphere = Some(SphereBlock { centre: centre.to_array(), radius: *radius, thickness: c.thickness(), response: c.response() });
         }
         Some(sc)
     }
@@ -81,9 +84,21 @@ impl<'m> StepContacts<'m> {
         mask
     }
 
-    /// The block path for the lone unmoving sphere, if that is the scene.
+    /// Resolves the lanes `todo` of a block of end-of-step positions and
+    /// velocities `x`, `v` (start-of-step `s`) all at once where the scene
+    /// allows it (a lone unmoving sphere); returns the lanes left for
+    /// [`Self::resolve`], one by one: all of `todo` otherwise.
     #[inline(always)]
-    pub fn sphere_block(&self) -> Option<&SphereBlock> {
+    pub fn resolve_block(&self, todo: u32, s: [&[f32; LANES]; 3], x: &mut [[f32; LANES]; 3], v: &mut [[f32; LANES]; 3], stats: &mut ContactStats) -> u32 {
+        match &self.sphere {
+            Some(sphere) if todo != 0 => sphere.resolve(todo, self.passes, s, x, v, stats),
+            _ => todo,
+        }
+    }
+
+    /// The block path's sphere, if the scene has one.
+    #[cfg(test)]
+    pub(super) fn sphere_block(&self) -> Option<&SphereBlock> {
         self.sphere.as_ref()
     }
 

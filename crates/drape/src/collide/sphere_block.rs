@@ -23,8 +23,6 @@ pub(crate) struct SphereBlock {
     /// The collider's thickness [m]: vertices are kept this far outside.
     pub thickness: f32,
     pub response: Response,
-    /// Response passes per vertex (≥ 1).
-    pub passes: u32,
 }
 
 /// `contact` for one lane: whether `x` is deeper than `threshold` inside the
@@ -59,11 +57,11 @@ impl SphereBlock {
     }
 
     /// Resolves the lanes `todo` of the block of end-of-step positions and
-    /// velocities `x`, `v` (start-of-step positions `s`) in place and adds
-    /// their statistics; returns the lanes left to the per-vertex path,
-    /// which it has not touched.
+    /// velocities `x`, `v` (start-of-step positions `s`) in place, with
+    /// `passes` (≥ 1) response passes per vertex, and adds their statistics;
+    /// returns the lanes left to the per-vertex path, which it has not touched.
     #[inline(always)]
-    pub fn resolve(&self, todo: u32, s: [&Lane; 3], x: &mut [Lane; 3], v: &mut [Lane; 3], stats: &mut ContactStats) -> u32 {
+    pub fn resolve(&self, todo: u32, passes: u32, s: [&Lane; 3], x: &mut [Lane; 3], v: &mut [Lane; 3], stats: &mut ContactStats) -> u32 {
         let (mut xo, mut vo) = (*x, *v);
         let (mut hit, mut again, mut odd) = ([false; LANES], [false; LANES], [false; LANES]);
         let mut depth = [0.0f32; LANES];
@@ -105,10 +103,10 @@ impl SphereBlock {
         }
         let bits = |a: &[bool; LANES]| a.iter().enumerate().fold(0u32, |m, (l, b)| m | ((*b as u32) << l));
         let (hit, again, odd) = (bits(&hit) & todo, bits(&again), bits(&odd) & todo);
-        let handed_back = odd | if self.passes > 1 { hit & again } else { 0 };
+        let handed_back = odd | if passes > 1 { hit & again } else { 0 };
         let mut done = hit & !handed_back;
         stats.contacts += done.count_ones();
-        if self.passes == 1 {
+        if passes == 1 {
             stats.still_inside += (done & again).count_ones();
         }
         while done != 0 {
@@ -181,11 +179,11 @@ mod tests {
                 let ball = Collider::new("ball", Shape::Sphere { radius: r }, ColliderMotion::Static(Pose::at(centre)), response, 0.01, "c").unwrap();
                 let model = ModelBuilder::new().cloth(ClothSpec::grid(GridSpec::new(1.0, 1.0, 4, 4))).collider(ball).build().unwrap();
                 let contacts = StepContacts::new(&model, 0.0, 0.01, passes).unwrap();
-                let sphere = contacts.sphere_block().expect("one fixed sphere takes the block path");
+                assert!(contacts.sphere_block().is_some(), "one fixed sphere takes the block path");
                 let (s, x0, v0) = block(centre, r);
                 let (mut x, mut v) = (x0, v0);
                 let mut stats = ContactStats::default();
-                let back = sphere.resolve(u32::MAX >> 16, [&s[0], &s[1], &s[2]], &mut x, &mut v, &mut stats);
+                let back = contacts.resolve_block(u32::MAX >> 16, [&s[0], &s[1], &s[2]], &mut x, &mut v, &mut stats);
                 assert!(back & (1 << 7) != 0 && back & (1 << 13) != 0, "{response:?}: the centre and NaN lanes go back, {back:b}");
                 let mut want = ContactStats::default();
                 for l in 0..LANES {

@@ -113,14 +113,11 @@ fn band_body<S: Store>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: 
     load_row(ctx, st, &ring, first + 1, &mut sc.state);
     for r in first..band.end {
         load_row(ctx, st, &ring, r + 2, &mut sc.state);
-        // A halo row needs only the springs reaching into the band's own rows
-        // (the band above owns, computes and checks all of them).
-        let offsets = match band.start.saturating_sub(r) {
-            2 => 5..6,
-            1 => 2..6,
-            _ => 0..6,
-        };
-        sc.tally.overstretched |= springs_of_row(st, &ring, r, offsets, &sc.state, &mut sc.force, ctx.stretch2);
+        // A halo row, `above` rows over the band, needs only the springs
+        // reaching into the band's own rows (the band above owns, computes and
+        // checks all of them): the offsets whose rings reach back that far.
+        let above = band.start.saturating_sub(r);
+        sc.tally.overstretched |= springs_of_row(st, &ring, r, above, &sc.state, &mut sc.force, ctx.stretch2);
         if r >= band.start {
             finish_row(ctx, st, &ring, r, sc, store, (&mut *oa, &mut *ob, start));
         }
@@ -149,7 +146,7 @@ fn load_row(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, state: &mut 
 /// Forces of the springs from row `r` to their six forward neighbours; true
 /// when `stretch2` is given and one is longer than √`stretch2` times its rest length.
 #[inline(always)]
-fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, offsets: Range<usize>, state: &[Vec<f32>; 6], force: &mut [[Vec<f32>; 3]; 6], stretch2: Option<f32>) -> bool {
+fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, above: usize, state: &[Vec<f32>; 6], force: &mut [[Vec<f32>; 3]; 6], stretch2: Option<f32>) -> bool {
     let (ri, w) = (r as isize, ring.width);
     let a0 = ring.row(ri);
     // Buffer index of the neighbour of column 0 for each forward offset.
@@ -158,7 +155,7 @@ fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, offsets: Range<usize>
     let here = blocks6(state, a0, w);
     let (blocks, params) = (w / LANES, r * w..(r + 1) * w);
     let mut over = false;
-    for (o, (b0, out)) in b0.into_iter().zip(force.iter_mut()).enumerate().filter(|(o, _)| offsets.contains(o)) {
+    for (o, (b0, out)) in b0.into_iter().zip(force.iter_mut()).enumerate().filter(|(o, _)| DEPTH[*o] > above) {
         let there = blocks6(state, b0, w);
         let p = [&st.rest[o][params.clone()], &st.stiffness[o][params.clone()], &st.damping[o][params.clone()]].map(|s| s.as_chunks::<LANES>().0);
         let [ox, oy, oz] = out;
@@ -195,9 +192,12 @@ fn blocks6(s: &[Vec<f32>; 6], at: usize, w: usize) -> [&[Lane]; 6] {
 #[inline(always)]
 #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a <= b)` is also true for NaN, on purpose
 fn spring_block<const CHECK: bool>(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p: &[&[Lane]; 3], out: &mut [&mut [Lane]; 3], b: usize, stretch2: f32) -> bool {
-    let [xi, yi, zi, ui, vi, wi] = i.map(|s| &s[b]);
-    let [xj, yj, zj, uj, vj, wj] = j.map(|s| &s[b]);
-    let [rest, k, c] = p.map(|s| &s[b]);
+    // Plain indexing, not `array::map`: whether the compiler inlines a
+    // `map` into this, the hottest loop, has changed with unrelated edits
+    // elsewhere (20 % of a step when it does not).
+    let (xi, yi, zi, ui, vi, wi) = (&i[0][b], &i[1][b], &i[2][b], &i[3][b], &i[4][b], &i[5][b]);
+    let (xj, yj, zj, uj, vj, wj) = (&j[0][b], &j[1][b], &j[2][b], &j[3][b], &j[4][b], &j[5][b]);
+    let (rest, k, c) = (&p[0][b], &p[1][b], &p[2][b]);
     let mut f = [[0.0f32; LANES]; 3];
     let mut over = false;
     for l in 0..LANES {

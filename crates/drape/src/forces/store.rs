@@ -70,11 +70,9 @@ impl Store for SymplecticStore<'_> {
         if let Some(contacts) = self.contacts {
             let free = crate::simd::mask_nonzero(w);
             let in_range = ((1u32 << lanes.end) - 1) & !((1u32 << lanes.start) - 1);
-            todo = contacts.candidates([&xn[0], &xn[1], &xn[2]]) & free & in_range;
-            if let Some(sphere) = contacts.sphere_block().filter(|_| todo != 0) {
-                // All at once; the lanes it hands back go one by one below.
-                todo = sphere.resolve(todo, x, &mut xn, &mut vn, &mut acc.contacts);
-            }
+            let candidates = contacts.candidates([&xn[0], &xn[1], &xn[2]]) & free & in_range;
+            // All at once where it can; the lanes it hands back go one by one below.
+            todo = contacts.resolve_block(candidates, x, &mut xn, &mut vn, &mut acc.contacts);
         }
         if lanes == (0..LANES) {
             // The usual case, a whole block: interleaved stores of 16 vertices.
