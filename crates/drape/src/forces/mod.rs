@@ -8,6 +8,7 @@
 //! vertex right away (the fused symplectic Euler step).
 
 mod aero;
+mod banding;
 pub mod spring_law;
 pub mod springs;
 pub mod stencil;
@@ -19,6 +20,7 @@ use crate::model::{GridStencil, Model};
 use crate::parallel;
 use glam::Vec3;
 use std::ops::Range;
+use banding::Banding;
 use stencil::{BandScratch, LANES, Lane};
 pub(crate) use store::{ForceStore, Store, SymplecticStore};
 
@@ -26,8 +28,15 @@ pub(crate) use store::{ForceStore, Store, SymplecticStore};
 #[derive(Debug, Clone, Default)]
 pub struct ForceScratch {
     triangle_force: Vec<Vec3>,
-    /// One buffer set per band of each grid cloth.
-    bands: Vec<Vec<BandScratch>>,
+    /// Per grid cloth: its cut into bands and one buffer set per band.
+    grids: Vec<GridScratch>,
+}
+
+/// The bands of one grid cloth.
+#[derive(Debug, Clone, Default)]
+struct GridScratch {
+    banding: Banding,
+    bands: Vec<BandScratch>,
 }
 
 /// Vertices per parallel work item of the general gather.
@@ -152,13 +161,6 @@ impl Context<'_> {
     }
 }
 
-/// Rows per band of an `ny`-row grid: about two bands per thread.
-/// (One band per thread balances badly when the contacts crowd into one
-/// band; four per thread pay too much for the halo rows. Measured at 128².)
-fn band_rows(ny: usize) -> usize {
-    ny.div_ceil(2 * parallel::threads()).max(1)
-}
-
 #[allow(clippy::too_many_arguments)]
 fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], stretch2: Option<f32>, scratch: &mut ForceScratch, path: SpringPath, store: &S, a: &mut [S::A], b: &mut [S::B]) -> Tally {
     let fp = &model.forces;
@@ -168,31 +170,56 @@ fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], stretch2: Option<f32>, s
         aero::triangle_forces(model, x, v, &mut scratch.triangle_force);
     }
     let stencils: &[GridStencil] = if path == SpringPath::Auto { &model.grid_stencils } else { &[] };
-    scratch.bands.resize_with(stencils.len(), Vec::new);
+    scratch.grids.resize_with(stencils.len(), GridScratch::default);
     let ctx = Context { model, x, v, triangle_force: if aero { Some(&scratch.triangle_force) } else { None }, stretch2 };
     // Vertices in order: each grid cloth banded, everything between gathered.
     let (mut a, mut b) = (a, b);
     let mut next = 0usize;
     let mut stats = Tally::default();
-    for (st, bands) in stencils.iter().zip(scratch.bands.iter_mut()) {
-        let (base, n, nx, ny) = (st.base as usize, (st.nx * st.ny) as usize, st.nx as usize, st.ny as usize);
+    for (st, grid) in stencils.iter().zip(scratch.grids.iter_mut()) {
+        let (base, n) = (st.base as usize, (st.nx * st.ny) as usize);
         let (ga, ra) = std::mem::take(&mut a).split_at_mut(base - next);
         let (gb, rb) = std::mem::take(&mut b).split_at_mut(base - next);
         stats.add(&gather_range(&ctx, store, ga, gb, next));
         let (ca, ra) = ra.split_at_mut(n);
         let (cb, rb) = rb.split_at_mut(n);
-        let rows = band_rows(ny);
-        bands.resize_with(ny.div_ceil(rows), BandScratch::default);
-        parallel::for_each_chunk2_with(ca, cb, rows * nx, bands, |k, oa, ob, sc| {
-            let band = k * rows..((k + 1) * rows).min(ny);
-            stencil::band(&ctx, st, band, sc, store, (oa, ob, base + k * rows * nx));
-        });
-        for band in bands.iter() {
-            stats.add(&band.tally);
-        }
+        stats.add(&banded(&ctx, st, grid, store, ca, cb));
         (a, b, next) = (ra, rb, base + n);
     }
     stats.add(&gather_range(&ctx, store, a, b, next));
+    stats
+}
+
+/// The stencil over the bands of grid `st`, one per thread, in parallel,
+/// with outputs `ca`, `cb`; then the cut moves toward equal band times.
+fn banded<S: Store>(ctx: &Context, st: &GridStencil, grid: &mut GridScratch, store: &S, ca: &mut [S::A], cb: &mut [S::B]) -> Tally {
+    let (base, nx, ny) = (st.base as usize, st.nx as usize, st.ny as usize);
+    grid.banding.fit(ny, parallel::threads());
+    let banding = &grid.banding;
+    grid.bands.resize_with(banding.len(), BandScratch::default);
+    let timed = banding.len() > 1;
+    let mut items = Vec::with_capacity(banding.len());
+    let (mut ra, mut rb) = (ca, cb);
+    for (k, sc) in grid.bands.iter_mut().enumerate() {
+        let rows = banding.band(k);
+        let (oa, rest_a) = std::mem::take(&mut ra).split_at_mut(rows.len() * nx);
+        let (ob, rest_b) = std::mem::take(&mut rb).split_at_mut(rows.len() * nx);
+        (ra, rb) = (rest_a, rest_b);
+        items.push((rows, oa, ob, sc));
+    }
+    parallel::for_each_item(&mut items, |_, (rows, oa, ob, sc)| {
+        let clock = timed.then(std::time::Instant::now);
+        let start = base + rows.start * nx;
+        stencil::band(ctx, st, rows.clone(), sc, store, (&mut **oa, &mut **ob, start));
+        sc.nanos = clock.map_or(0.0, |c| c.elapsed().as_nanos() as f32);
+    });
+    let mut stats = Tally::default();
+    let mut nanos = Vec::with_capacity(grid.bands.len());
+    for band in &grid.bands {
+        stats.add(&band.tally);
+        nanos.push(band.nanos);
+    }
+    grid.banding.learn(&nanos);
     stats
 }
 

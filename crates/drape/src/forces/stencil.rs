@@ -52,6 +52,8 @@ pub struct BandScratch {
     force: [[Vec<f32>; 3]; 6],
     /// Contacts and checks of the band's last evaluation.
     pub(crate) tally: super::Tally,
+    /// Time the band's last evaluation took [ns], when it was measured (0 otherwise).
+    pub(crate) nanos: f32,
 }
 
 /// Where things are in the ring buffers: a row has `LANES` zeros of padding
