@@ -73,24 +73,9 @@ pub(crate) fn interleave3(x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], out: &mut
     }
 }
 
-/// Bit l set when `a[l] <= bound` (false for NaN): one vector comparison
-/// where the processor has AVX-512. (Left to the compiler, a mask of 16
-/// lanes comes out as pieces of 8, 4, 2 and 1 lanes.)
-#[inline(always)]
-pub(crate) fn mask_le(a: &[f32; 16], bound: f32) -> u32 {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx512f") {
-        // SAFETY: the processor supports AVX-512F, checked just above.
-        return unsafe { avx512::mask_le(a, bound) };
-    }
-    let mut m = 0;
-    for (l, x) in a.iter().enumerate() {
-        m |= ((*x <= bound) as u32) << l;
-    }
-    m
-}
-
-/// Bit l set when `a[l] != 0` (true for NaN), as [`mask_le`].
+/// Bit l set when `a[l] != 0` (true for NaN): one vector comparison where
+/// the processor has AVX-512. (Left to the compiler, a mask of 16 lanes
+/// comes out as pieces of 8, 4, 2 and 1 lanes.)
 #[inline(always)]
 pub(crate) fn mask_nonzero(a: &[f32; 16]) -> u32 {
     #[cfg(target_arch = "x86_64")]
@@ -101,6 +86,28 @@ pub(crate) fn mask_nonzero(a: &[f32; 16]) -> u32 {
     let mut m = 0;
     for (l, x) in a.iter().enumerate() {
         m |= ((*x != 0.0) as u32) << l;
+    }
+    m
+}
+
+/// Bit l set when the point (`x[l]`, `y[l]`, `z[l]`) is within √`bound2` of
+/// `centre`: d² = (dx·dx + dy·dy) + dz·dz ≤ `bound2`, in that order (false
+/// for NaN). One pass of vector operations where the processor has AVX-512;
+/// left to the compiler, this came out as pieces of 8, 4, 2 and 1 lanes
+/// whose loads stalled on the stores just before them (a sixth of a step).
+/// Not inlined: inlined, the compiler hoisted parts of the lane-by-lane
+/// fallback out of the caller's loop over colliders, with the same stalls.
+#[inline(never)]
+pub(crate) fn mask_within(x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], centre: [f32; 3], bound2: f32) -> u32 {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the processor supports AVX-512F, checked just above.
+        return unsafe { avx512::mask_within(x, y, z, centre, bound2) };
+    }
+    let mut m = 0;
+    for l in 0..16 {
+        let (dx, dy, dz) = (x[l] - centre[0], y[l] - centre[1], z[l] - centre[2]);
+        m |= (((dx * dx + dy * dy) + dz * dz <= bound2) as u32) << l;
     }
     m
 }
@@ -180,13 +187,17 @@ mod avx512 {
         16 * blocks
     }
 
-    /// [`super::mask_le`].
+    /// [`super::mask_within`].
     #[inline]
     #[target_feature(enable = "avx512f")]
-    pub(super) fn mask_le(a: &[f32; 16], bound: f32) -> u32 {
-        // SAFETY: a 16-float load from a 16-float array.
-        let v = unsafe { _mm512_loadu_ps(a.as_ptr()) };
-        _mm512_cmp_ps_mask::<_CMP_LE_OQ>(v, _mm512_set1_ps(bound)) as u32
+    pub(super) fn mask_within(x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], centre: [f32; 3], bound2: f32) -> u32 {
+        // SAFETY: 16-float loads from 16-float arrays.
+        let (xv, yv, zv) = unsafe { (_mm512_loadu_ps(x.as_ptr()), _mm512_loadu_ps(y.as_ptr()), _mm512_loadu_ps(z.as_ptr())) };
+        let dx = _mm512_sub_ps(xv, _mm512_set1_ps(centre[0]));
+        let dy = _mm512_sub_ps(yv, _mm512_set1_ps(centre[1]));
+        let dz = _mm512_sub_ps(zv, _mm512_set1_ps(centre[2]));
+        let d2 = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz));
+        _mm512_cmp_ps_mask::<_CMP_LE_OQ>(d2, _mm512_set1_ps(bound2)) as u32
     }
 
     /// [`super::mask_nonzero`].
@@ -222,12 +233,23 @@ mod tests {
             *x = l as f32 - 6.0;
         }
         (a[3], a[9], a[12]) = (f32::NAN, -0.0, f32::INFINITY);
-        for bound in [-7.0, -0.0, 0.0, 2.5, 100.0, f32::NAN] {
-            let want = (0..16).fold(0u32, |m, l| m | (((a[l] <= bound) as u32) << l));
-            assert_eq!(super::mask_le(&a, bound), want, "bound {bound}");
-        }
         let want = (0..16).fold(0u32, |m, l| m | (((a[l] != 0.0) as u32) << l));
         assert_eq!(super::mask_nonzero(&a), want);
+        // Points around a centre, one on the sphere of radius 2 exactly, and NaN lanes.
+        let (mut x, mut y, mut z) = ([0.0f32; 16], [0.0f32; 16], [0.0f32; 16]);
+        for l in 0..16 {
+            (x[l], y[l], z[l]) = (1.0 + 0.3 * l as f32, -2.0 + 0.1 * l as f32, 0.5 * (l % 3) as f32);
+        }
+        (x[4], y[4], z[4], x[7], z[11]) = (3.0, 0.0, 0.0, f32::NAN, f32::INFINITY);
+        for bound2 in [0.0, 4.0, 5.3, 30.0, f32::NAN] {
+            let want = (0..16).fold(0u32, |m, l| {
+                let d2 = (x[l] - 1.0).powi(2) + y[l].powi(2) + z[l].powi(2);
+                m | (((d2 <= bound2) as u32) << l)
+            });
+            let got = super::mask_within(&x, &y, &z, [1.0, 0.0, 0.0], bound2);
+            assert_eq!(got, want, "bound² {bound2}: {got:016b} against {want:016b}");
+        }
+        assert_ne!(super::mask_within(&x, &y, &z, [1.0, 0.0, 0.0], 4.0) & (1 << 4), 0, "a point exactly on the bound is within");
     }
 
     #[test]

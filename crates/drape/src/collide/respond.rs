@@ -74,12 +74,7 @@ impl<'m> StepContacts<'m> {
         let mut mask = 0u32;
         for b in &self.bounds[..self.colliders.len()] {
             let Some((c, reach2)) = *b else { return u32::MAX };
-            let mut d2 = [0.0f32; LANES];
-            for (l, d2) in d2.iter_mut().enumerate() {
-                let (dx, dy, dz) = (x[0][l] - c.x, x[1][l] - c.y, x[2][l] - c.z);
-                *d2 = dx * dx + dy * dy + dz * dz;
-            }
-            mask |= crate::simd::mask_le(&d2, reach2);
+            mask |= crate::simd::mask_within(x[0], x[1], x[2], c.to_array(), reach2);
         }
         mask
     }
