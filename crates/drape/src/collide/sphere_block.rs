@@ -60,12 +60,69 @@ impl SphereBlock {
     /// velocities `x`, `v` (start-of-step positions `s`) in place, with
     /// `passes` (≥ 1) response passes per vertex, and adds their statistics;
     /// returns the lanes left to the per-vertex path, which it has not touched.
-    #[inline(always)]
+    ///
+    /// A function of its own, not inlined, with one loop over the lanes per
+    /// response: inlined into the stencil, or with the `match` inside the
+    /// loop, the compiler left it scalar or cut the lanes into pieces of 8,
+    /// 4, 2 and 1 instead of whole vectors.
     pub fn resolve(&self, todo: u32, passes: u32, s: [&Lane; 3], x: &mut [Lane; 3], v: &mut [Lane; 3], stats: &mut ContactStats) -> u32 {
-        let (mut xo, mut vo) = (*x, *v);
-        let (mut hit, mut again, mut odd) = ([false; LANES], [false; LANES], [false; LANES]);
-        let mut depth = [0.0f32; LANES];
+        resolve_lanes(self, todo, passes, s, x, v, stats)
+    }
+}
+
+crate::simd::multiversion! {
+    #[inline(never)]
+    fn resolve_lanes(sphere: &SphereBlock, todo: u32, passes: u32, s: [&Lane; 3], x: &mut [Lane; 3], v: &mut [Lane; 3], stats: &mut ContactStats) -> u32 => resolve_body
+}
+
+/// Per lane of a block: moved position and velocity, and the flags.
+struct Outcome {
+    x: [Lane; 3],
+    v: [Lane; 3],
+    /// 1.0 where the lane is in contact, inside again after the move, degenerate; else 0.0.
+    hit: Lane,
+    again: Lane,
+    odd: Lane,
+    depth: Lane,
+}
+
+#[inline(always)]
+fn resolve_body(sphere: &SphereBlock, todo: u32, passes: u32, s: [&Lane; 3], x: &mut [Lane; 3], v: &mut [Lane; 3], stats: &mut ContactStats) -> u32 {
+    let o = match sphere.response {
+        Response::Stick => sphere.lanes::<STICK>(0.0, s, x, v),
+        Response::Slide => sphere.lanes::<SLIDE>(0.0, s, x, v),
+        Response::Friction(mu) => sphere.lanes::<FRICTION>(mu, s, x, v),
+    };
+    let (hit, again, odd) = (crate::simd::mask_nonzero(&o.hit) & todo, crate::simd::mask_nonzero(&o.again), crate::simd::mask_nonzero(&o.odd) & todo);
+    let handed_back = odd | if passes > 1 { hit & again } else { 0 };
+    let mut done = hit & !handed_back;
+    stats.contacts += done.count_ones();
+    if passes == 1 {
+        stats.still_inside += (done & again).count_ones();
+    }
+    while done != 0 {
+        let l = done.trailing_zeros() as usize;
+        done &= done - 1;
+        stats.max_penetration = stats.max_penetration.max(o.depth[l]);
+        for k in 0..3 {
+            x[k][l] = o.x[k][l];
+            v[k][l] = o.v[k][l];
+        }
+    }
+    handed_back
+}
+
+const STICK: u8 = 0;
+const SLIDE: u8 = 1;
+const FRICTION: u8 = 2;
+
+impl SphereBlock {
+    /// The response `KIND` (friction coefficient `mu`) of every lane, in one loop over the lanes.
+    #[inline(always)]
+    fn lanes<const KIND: u8>(&self, mu: f32, s: [&Lane; 3], x: &[Lane; 3], v: &[Lane; 3]) -> Outcome {
+        let mut o = Outcome { x: [[0.0; LANES]; 3], v: [[0.0; LANES]; 3], hit: [0.0; LANES], again: [0.0; LANES], odd: [0.0; LANES], depth: [0.0; LANES] };
         let th = self.thickness;
+        let flag = |b: bool| if b { 1.0 } else { 0.0 };
         for l in 0..LANES {
             let xl = [x[0][l], x[1][l], x[2][l]];
             let vl = [v[0][l], v[1][l], v[2][l]];
@@ -74,14 +131,14 @@ impl SphereBlock {
             let n = c.normal;
             // Frame::world(point) + n·thickness.
             let surface: [f32; 3] = std::array::from_fn(|k| (self.centre[k] + c.point[k]) + n[k] * th);
-            let (target, vel, extra_odd) = match self.response {
-                Response::Stick => {
+            let (target, vel, extra_odd) = match KIND {
+                STICK => {
                     let back = self.contact(sl, rounding(sl));
-                    let target = if back.hit { surface } else { sl };
+                    let target: [f32; 3] = std::array::from_fn(|k| if back.hit { surface[k] } else { sl[k] });
                     (target, [0.0; 3], back.degenerate)
                 }
-                Response::Slide => (surface, contact_velocity(vl, n, 1.0), false),
-                Response::Friction(mu) => {
+                SLIDE => (surface, contact_velocity(vl, n, 1.0), false),
+                _ => {
                     let d: [f32; 3] = std::array::from_fn(|k| surface[k] - sl[k]);
                     let nd = dot(n, d);
                     let tangential: [f32; 3] = std::array::from_fn(|k| d[k] - n[k] * nd);
@@ -95,30 +152,13 @@ impl SphereBlock {
             };
             let after = self.contact(target, rounding(target));
             for k in 0..3 {
-                xo[k][l] = target[k];
-                vo[k][l] = vel[k];
+                o.x[k][l] = target[k];
+                o.v[k][l] = vel[k];
             }
-            (hit[l], again[l], depth[l]) = (c.hit, after.hit, c.depth);
-            odd[l] = c.degenerate | (c.hit & (extra_odd | after.degenerate));
+            (o.hit[l], o.again[l], o.depth[l]) = (flag(c.hit), flag(after.hit), c.depth);
+            o.odd[l] = flag(c.degenerate | (c.hit & (extra_odd | after.degenerate)));
         }
-        let bits = |a: &[bool; LANES]| a.iter().enumerate().fold(0u32, |m, (l, b)| m | ((*b as u32) << l));
-        let (hit, again, odd) = (bits(&hit) & todo, bits(&again), bits(&odd) & todo);
-        let handed_back = odd | if passes > 1 { hit & again } else { 0 };
-        let mut done = hit & !handed_back;
-        stats.contacts += done.count_ones();
-        if passes == 1 {
-            stats.still_inside += (done & again).count_ones();
-        }
-        while done != 0 {
-            let l = done.trailing_zeros() as usize;
-            done &= done - 1;
-            stats.max_penetration = stats.max_penetration.max(depth[l]);
-            for k in 0..3 {
-                x[k][l] = xo[k][l];
-                v[k][l] = vo[k][l];
-            }
-        }
-        handed_back
+        o
     }
 }
 
