@@ -2,6 +2,7 @@
 //! meshes, and vertex normals.
 
 mod normals;
+mod number_text;
 mod obj_read;
 mod obj_write;
 mod repair;

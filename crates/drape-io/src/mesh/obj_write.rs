@@ -1,6 +1,7 @@
 //! Writes triangle meshes as OBJ text, one `o` group per object, with
 //! per-vertex normals.
 
+use super::number_text::push_f32;
 use glam::Vec3;
 use std::io::{self, Write};
 
@@ -24,21 +25,43 @@ pub fn write_obj(w: &mut impl Write, header: &str, groups: &[ObjGroup<'_>]) -> i
     let mut base = 1u64;
     for g in groups {
         writeln!(w, "o {}", g.name.replace(char::is_whitespace, "_"))?;
-        for p in g.positions {
-            writeln!(w, "v {} {} {}", p.x, p.y, p.z)?;
-        }
-        for n in g.normals {
-            writeln!(w, "vn {} {} {}", n.x, n.y, n.z)?;
+        // Lines built in a buffer with fast number formatting (the same
+        // characters as `{}`), written in pieces of about 64 KiB.
+        let mut line = Vec::with_capacity(1 << 16);
+        let (mut floats, mut ints) = (zmij::Buffer::new(), itoa::Buffer::new());
+        for (key, values) in [(&b"v"[..], g.positions), (&b"vn"[..], g.normals)] {
+            for p in values {
+                line.extend_from_slice(key);
+                for c in p.to_array() {
+                    line.push(b' ');
+                    push_f32(&mut line, c, &mut floats);
+                }
+                line.push(b'\n');
+                if line.len() > 60_000 {
+                    w.write_all(&line)?;
+                    line.clear();
+                }
+            }
         }
         let with_normals = g.normals.len() == g.positions.len() && !g.normals.is_empty();
         for t in g.triangles {
-            let [a, b, c] = t.map(|i| i as u64 + base);
-            if with_normals {
-                writeln!(w, "f {a}//{a} {b}//{b} {c}//{c}")?;
-            } else {
-                writeln!(w, "f {a} {b} {c}")?;
+            line.push(b'f');
+            for i in t.map(|i| i as u64 + base) {
+                let i = ints.format(i).as_bytes();
+                line.push(b' ');
+                line.extend_from_slice(i);
+                if with_normals {
+                    line.extend_from_slice(b"//");
+                    line.extend_from_slice(i);
+                }
+            }
+            line.push(b'\n');
+            if line.len() > 60_000 {
+                w.write_all(&line)?;
+                line.clear();
             }
         }
+        w.write_all(&line)?;
         base += g.positions.len() as u64;
     }
     Ok(())
