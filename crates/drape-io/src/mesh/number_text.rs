@@ -28,14 +28,21 @@ pub fn push_f32(out: &mut Vec<u8>, x: f32, buffer: &mut zmij::Buffer) {
             // d[.ddd]e±N: digits with the decimal point after the first, moved by N.
             let (mantissa, exponent) = (&s[..e], &s[e + 1..]);
             let exponent: i32 = std::str::from_utf8(exponent).ok().and_then(|t| t.parse().ok()).unwrap_or(0);
-            let digits: Vec<u8> = mantissa.iter().copied().filter(|&c| c != b'.').collect();
+            // At most 9 significant digits for an f32 (no allocation per number).
+            let mut buf = [0u8; 16];
+            let mut n = 0;
+            for &c in mantissa.iter().filter(|&&c| c != b'.') {
+                buf[n] = c;
+                n += 1;
+            }
+            let digits = &buf[..n];
             let point = 1 + exponent;
             if point <= 0 {
                 out.extend_from_slice(b"0.");
                 out.extend(std::iter::repeat_n(b'0', (-point) as usize));
-                out.extend_from_slice(&digits);
+                out.extend_from_slice(digits);
             } else if point as usize >= digits.len() {
-                out.extend_from_slice(&digits);
+                out.extend_from_slice(digits);
                 out.extend(std::iter::repeat_n(b'0', point as usize - digits.len()));
             } else {
                 out.extend_from_slice(&digits[..point as usize]);

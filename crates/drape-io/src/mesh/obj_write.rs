@@ -37,10 +37,7 @@ pub fn write_obj(w: &mut impl Write, header: &str, groups: &[ObjGroup<'_>]) -> i
                     push_f32(&mut line, c, &mut floats);
                 }
                 line.push(b'\n');
-                if line.len() > 60_000 {
-                    w.write_all(&line)?;
-                    line.clear();
-                }
+                flush_when_full(w, &mut line)?;
             }
         }
         let with_normals = g.normals.len() == g.positions.len() && !g.normals.is_empty();
@@ -56,13 +53,19 @@ pub fn write_obj(w: &mut impl Write, header: &str, groups: &[ObjGroup<'_>]) -> i
                 }
             }
             line.push(b'\n');
-            if line.len() > 60_000 {
-                w.write_all(&line)?;
-                line.clear();
-            }
+            flush_when_full(w, &mut line)?;
         }
         w.write_all(&line)?;
         base += g.positions.len() as u64;
+    }
+    Ok(())
+}
+
+/// Writes out and empties `line` once it holds about 60 KB.
+fn flush_when_full(w: &mut impl Write, line: &mut Vec<u8>) -> io::Result<()> {
+    if line.len() > 60_000 {
+        w.write_all(line)?;
+        line.clear();
     }
     Ok(())
 }

@@ -3,9 +3,9 @@
 //!
 //! Lane by lane it does exactly the arithmetic of the per-vertex path
 //! (`respond::resolve_vertex` with a sphere's `contact` and `apply`, whose
-//! frame maps are then plain translations), written branch-free so the
-//! compiler vectorises it; so both paths give the same bits, which the tests
-//! check. A lane this path does not settle — the vertex at the very centre,
+//! frame maps are then plain translations), as one loop over the lanes per
+//! response that the compiler vectorises (checked in the assembly); so both
+//! paths give the same bits, which the tests check. A lane this path does not settle — the vertex at the very centre,
 //! or one found inside again after the move while more passes are allowed —
 //! is handed back to the per-vertex path, untouched.
 

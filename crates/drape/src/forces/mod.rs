@@ -198,6 +198,11 @@ fn banded<S: Store>(ctx: &Context, st: &GridStencil, grid: &mut GridScratch, sto
     let banding = &grid.banding;
     grid.bands.resize_with(banding.len(), BandScratch::default);
     let timed = banding.len() > 1;
+    // The bands' outputs, cut unevenly: one item per thread, listed anew at
+    // every step (two small allocations). Splitting by recursive
+    // `rayon::join` with no list, or reusing the times' buffer, measured
+    // 13–17 % slower on two threads, through code placement alone as far as
+    // could be told (the kernel's code was the same), so the list stays.
     let mut items = Vec::with_capacity(banding.len());
     let (mut ra, mut rb) = (ca, cb);
     for (k, sc) in grid.bands.iter_mut().enumerate() {
