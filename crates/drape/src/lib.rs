@@ -20,6 +20,7 @@
 //! assert!(state.time > 0.0099);
 //! ```
 
+mod aligned;
 pub mod collide;
 pub mod error;
 pub mod forces;

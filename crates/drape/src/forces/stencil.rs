@@ -13,6 +13,8 @@
 //! the total to a [`Store`]. Sixteen vertices go at once; the rings (about
 //! 33 KB at 128 columns, with the spring parameters of a row about the size
 //! of the level-1 data cache, which measurably matters) stay in the L1 cache.
+//! Every ring row starts a cache line ([`Aligned`]), so no block written
+//! straddles two lines.
 //!
 //! The arithmetic is [`super::spring_law`], in the order of
 //! [`super::springs::gather`], with no fused multiply–add: a spring's force
@@ -24,6 +26,7 @@
 //! the gather is its oracle in the tests.
 
 use super::Context;
+use crate::aligned::Aligned;
 use super::spring_law;
 use super::store::Store;
 use crate::model::GridStencil;
@@ -46,10 +49,10 @@ const DEPTH: [usize; 6] = [1, 1, 2, 2, 2, 3];
 #[derive(Debug, Clone, Default)]
 pub struct BandScratch {
     /// Ring of rows: position x, y, z, then velocity x, y, z.
-    state: [Vec<f32>; 6],
+    state: [Aligned; 6],
     /// `force[o][c]`: ring of rows of component c of the force of the spring
     /// from a vertex to its forward neighbour o.
-    force: [[Vec<f32>; 3]; 6],
+    force: [[Aligned; 3]; 6],
     /// Contacts and checks of the band's last evaluation.
     pub(crate) tally: super::Tally,
     /// Time the band's last evaluation took [ns], when it was measured (0 otherwise).
@@ -107,7 +110,7 @@ fn band_body<S: Store>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: 
         let len = ring.len(depth);
         if a.len() != len {
             // Padding and the zero row are never written afterwards.
-            *a = vec![0.0; len];
+            *a = Aligned::zeroed(len);
         }
     }
     let first = band.start.saturating_sub(2);
@@ -129,7 +132,7 @@ fn band_body<S: Store>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: 
 /// Copies row `r` of the positions and velocities into its ring slot
 /// (zeros past the last row, where only missing springs look).
 #[inline(always)]
-fn load_row(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, state: &mut [Vec<f32>; 6]) {
+fn load_row(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, state: &mut [Aligned; 6]) {
     let at = ring.row(r as isize);
     let [px, py, pz, vx, vy, vz] = state;
     if r >= ring.ny {
@@ -148,7 +151,7 @@ fn load_row(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, state: &mut 
 /// Forces of the springs from row `r` to their six forward neighbours; true
 /// when `stretch2` is given and one is longer than √`stretch2` times its rest length.
 #[inline(always)]
-fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, above: usize, state: &[Vec<f32>; 6], force: &mut [[Vec<f32>; 3]; 6], stretch2: Option<f32>) -> bool {
+fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, above: usize, state: &[Aligned; 6], force: &mut [[Aligned; 3]; 6], stretch2: Option<f32>) -> bool {
     let (ri, w) = (r as isize, ring.width);
     let a0 = ring.row(ri);
     // Buffer index of the neighbour of column 0 for each forward offset.
@@ -182,7 +185,7 @@ fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, above: usize, state: 
 
 /// The blocks of `w` floats from buffer index `at` of each of the six state arrays.
 #[inline(always)]
-fn blocks6(s: &[Vec<f32>; 6], at: usize, w: usize) -> [&[Lane]; 6] {
+fn blocks6(s: &[Aligned; 6], at: usize, w: usize) -> [&[Lane]; 6] {
     std::array::from_fn(|q| s[q][at..at + w].as_chunks::<LANES>().0)
 }
 
