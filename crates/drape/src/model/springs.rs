@@ -47,10 +47,23 @@ impl Springs {
     }
     /// The first spring (in order) longer than `limit` × its rest length, or
     /// whose length is not finite: a comparison of squared lengths, with no
-    /// square root or division per spring.
+    /// square root or division per spring. Chunks of springs are searched in
+    /// parallel (the end of every frame waits for this check); the answer is
+    /// the first chunk's find, whatever the thread count.
     pub fn first_overstretched(&self, positions: &[Vec3], limit: f32) -> Option<usize> {
+        /// Springs per parallel work item.
+        const CHUNK: usize = 16384;
+        let mut found = vec![None; self.len().div_ceil(CHUNK)];
+        crate::parallel::for_each_chunk(&mut found, 1, |k, out| {
+            out[0] = self.first_overstretched_in(positions, limit, k * CHUNK..((k + 1) * CHUNK).min(self.len()));
+        });
+        found.into_iter().flatten().next()
+    }
+
+    /// [`Self::first_overstretched`] among the springs `range`.
+    fn first_overstretched_in(&self, positions: &[Vec3], limit: f32, range: std::ops::Range<usize>) -> Option<usize> {
         let l2 = limit * limit;
-        (0..self.len()).find(|&s| {
+        range.into_iter().find(|&s| {
             let d = positions[self.b[s] as usize] - positions[self.a[s] as usize];
             let r = self.rest[s];
             // `!(a <= b)` also catches NaN. The length as the force law (and
@@ -118,5 +131,33 @@ impl SpringGather {
     /// True when `a` and `b` are joined by a spring of any kind.
     pub fn connected(&self, a: u32, b: u32) -> bool {
         self.other[self.range(a as usize)].binary_search(&b).is_ok()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn first_overstretched_is_the_first_in_order_across_the_parallel_chunks() {
+        // 40 000 unit springs along x, three chunks of the parallel search.
+        let n = 40_001;
+        let mut positions: Vec<Vec3> = (0..n).map(|i| Vec3::new(i as f32, 0.0, 0.0)).collect();
+        let mut sp = Springs::default();
+        for i in 0..n as u32 - 1 {
+            sp.push(i, i + 1, 1.0, 1.0, 0.0, SpringKind::Structural);
+        }
+        assert_eq!(sp.first_overstretched(&positions, 2.0), None);
+        // Stretch springs in the third and second chunks: the second's is first.
+        positions[35_000].y = 5.0;
+        assert_eq!(sp.first_overstretched(&positions, 2.0), Some(34_999));
+        positions[20_000].z = 3.0;
+        assert_eq!(sp.first_overstretched(&positions, 2.0), Some(19_999));
+        // A NaN position counts as overstretched, before the others.
+        positions[100].x = f32::NAN;
+        assert_eq!(sp.first_overstretched(&positions, 2.0), Some(99));
+        // The same answer on one thread.
+        let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+        assert_eq!(one.install(|| sp.first_overstretched(&positions, 2.0)), Some(99));
     }
 }
