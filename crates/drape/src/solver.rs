@@ -225,6 +225,10 @@ impl Solver {
 
     /// No spring of `positions` (the state after `step`, at `time`) past the stretch limit.
     fn check_stretch(&self, model: &Model, positions: &[Vec3], step: u64, time: f64) -> Result<(), StepError> {
+        // The quick test first; which spring, only when there is one.
+        if !model.any_overstretched(positions, self.settings.max_stretch) {
+            return Ok(());
+        }
         let Some(s) = model.springs.first_overstretched(positions, self.settings.max_stretch) else { return Ok(()) };
         let sp = &model.springs;
         let ratio = (positions[sp.a[s] as usize] - positions[sp.b[s] as usize]).length() / sp.rest[s];

@@ -158,11 +158,11 @@ fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, above: usize, state: 
     let (down, down2) = (ring.row(ri + 1), ring.row(ri + 2));
     let b0 = [a0 + 1, a0 + 2, down - 1, down, down + 1, down2];
     let here = blocks6(state, a0, w);
-    let (blocks, params) = (w / LANES, r * w..(r + 1) * w);
+    let blocks = w / LANES;
     let mut over = false;
     for (o, (b0, out)) in b0.into_iter().zip(force.iter_mut()).enumerate().filter(|(o, _)| DEPTH[*o] > above) {
         let there = blocks6(state, b0, w);
-        let p = [&st.rest[o][params.clone()], &st.stiffness[o][params.clone()], &st.damping[o][params.clone()]].map(|s| s.as_chunks::<LANES>().0);
+        let p = st.params(r, o).map(|s| s.as_chunks::<LANES>().0);
         let [ox, oy, oz] = out;
         let f0 = ring.force_row(o, ri);
         let mut out = [&mut ox[f0..f0 + w], &mut oy[f0..f0 + w], &mut oz[f0..f0 + w]].map(|s| s.as_chunks_mut::<LANES>().0);
@@ -170,12 +170,16 @@ fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, above: usize, state: 
         match stretch2 {
             Some(s2) => {
                 for b in 0..blocks {
-                    over |= spring_block::<true>(&here, &there, &p, &mut out, b, s2);
+                    // SAFETY: b < blocks = w / LANES, the length of every row:
+                    // each is a slice `[x..x + w]` (w floats, or the slicing
+                    // panics) cut by `as_chunks::<LANES>()`.
+                    over |= unsafe { spring_block::<true>(&here, &there, &p, &mut out, b, s2) };
                 }
             }
             None => {
                 for b in 0..blocks {
-                    spring_block::<false>(&here, &there, &p, &mut out, b, 0.0);
+                    // SAFETY: as above.
+                    unsafe { spring_block::<false>(&here, &there, &p, &mut out, b, 0.0) };
                 }
             }
         }
@@ -194,15 +198,28 @@ fn blocks6(s: &[Aligned; 6], at: usize, w: usize) -> [&[Lane]; 6] {
 /// [`spring_law::force`] lane by lane, written to block `b` of `out`. True
 /// when `CHECK` and a spring (rest length > 0: not a missing one) has
 /// l² > `stretch2`·l₀² or a length that is not finite.
+///
+/// The 21 accesses are not bounds-checked. Whether the compiler hoists the
+/// checks of rows held in arrays out of the loop changed with unrelated
+/// edits (a field added to the stencil's struct brought back 12 checks per
+/// block, 8 % of a step).
+///
+/// # Safety
+/// `b` must be less than the length of every row in `i`, `j`, `p` and `out`.
 #[inline(always)]
 #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a <= b)` is also true for NaN, on purpose
-fn spring_block<const CHECK: bool>(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p: &[&[Lane]; 3], out: &mut [&mut [Lane]; 3], b: usize, stretch2: f32) -> bool {
+unsafe fn spring_block<const CHECK: bool>(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p: &[&[Lane]; 3], out: &mut [&mut [Lane]; 3], b: usize, stretch2: f32) -> bool {
+    #[inline(always)]
+    fn at(row: &[Lane], b: usize) -> &Lane {
+        // SAFETY: b < every row's length (`spring_block`'s contract).
+        unsafe { row.get_unchecked(b) }
+    }
     // Plain indexing, not `array::map`: whether the compiler inlines a
     // `map` into this, the hottest loop, has changed with unrelated edits
     // elsewhere (20 % of a step when it does not).
-    let (xi, yi, zi, ui, vi, wi) = (&i[0][b], &i[1][b], &i[2][b], &i[3][b], &i[4][b], &i[5][b]);
-    let (xj, yj, zj, uj, vj, wj) = (&j[0][b], &j[1][b], &j[2][b], &j[3][b], &j[4][b], &j[5][b]);
-    let (rest, k, c) = (&p[0][b], &p[1][b], &p[2][b]);
+    let (xi, yi, zi, ui, vi, wi) = (at(i[0], b), at(i[1], b), at(i[2], b), at(i[3], b), at(i[4], b), at(i[5], b));
+    let (xj, yj, zj, uj, vj, wj) = (at(j[0], b), at(j[1], b), at(j[2], b), at(j[3], b), at(j[4], b), at(j[5], b));
+    let (rest, k, c) = (at(p[0], b), at(p[1], b), at(p[2], b));
     let mut f = [[0.0f32; LANES]; 3];
     let mut over = false;
     for l in 0..LANES {
@@ -215,7 +232,8 @@ fn spring_block<const CHECK: bool>(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p: &[&[La
         }
     }
     for (comp, out) in f.into_iter().zip(out.iter_mut()) {
-        out[b] = comp;
+        // SAFETY: as above.
+        *unsafe { out.get_unchecked_mut(b) } = comp;
     }
     over
 }

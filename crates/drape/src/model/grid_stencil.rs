@@ -8,6 +8,8 @@
 //! the values are bit-for-bit those of the general per-vertex gather.
 
 use super::springs::Springs;
+use crate::aligned::Aligned;
+use glam::Vec3;
 use std::ops::Range;
 
 /// Lanes of the stencil's vector blocks; rows are padded to a multiple of it.
@@ -24,11 +26,15 @@ pub struct GridStencil {
     pub forward: [u32; 6],
     /// Padded row length of the arrays: nx rounded up to a multiple of [`BLOCK`].
     pub width: u32,
-    /// `rest[o][r·width + i]`, `stiffness[o][..]`, `damping[o][..]`: the spring
-    /// from the vertex in row r, column i to the local vertex r·nx + i + forward[o].
-    pub rest: [Vec<f32>; 6],
-    pub stiffness: [Vec<f32>; 6],
-    pub damping: [Vec<f32>; 6],
+    /// Rest length [m], stiffness [N/m] and damping [N·s/m] of the springs,
+    /// row after row: each row holds, for offset o = 0 … 5 and then for the
+    /// three parameters, `width` values, the i-th for the spring from the
+    /// vertex in column i to the local vertex r·nx + i + forward[o]. So a row
+    /// of the stencil reads one contiguous, cache-line aligned stretch of
+    /// memory (see [`Self::params`]).
+    params: Aligned,
+    /// The cloth's springs in [`Springs`]: exactly those this stencil holds.
+    pub(crate) springs: Range<usize>,
 }
 
 impl GridStencil {
@@ -43,8 +49,8 @@ impl GridStencil {
         let n = (nx * ny) as usize;
         let forward = [1, 2, nx - 1, nx, nx + 1, 2 * nx];
         let width = (nx as usize).next_multiple_of(BLOCK);
-        let zeros = || std::array::from_fn(|_| vec![0.0f32; width * ny as usize]);
-        let mut st = GridStencil { base: vertices.start, nx, ny, forward, width: width as u32, rest: zeros(), stiffness: zeros(), damping: zeros() };
+        let params = Aligned::zeroed(ny as usize * 6 * PARAMS * width);
+        let mut st = GridStencil { base: vertices.start, nx, ny, forward, width: width as u32, params, springs: spring_range.clone() };
         let mut seen = vec![[false; 6]; n];
         for s in spring_range {
             let (a, b) = (springs.a[s] - vertices.start, springs.b[s] - vertices.start);
@@ -58,10 +64,11 @@ impl GridStencil {
                 return None;
             }
             seen[a as usize][o] = true;
-            let at = (a / nx) as usize * width + ai as usize;
-            st.rest[o][at] = springs.rest[s];
-            st.stiffness[o][at] = springs.stiffness[s];
-            st.damping[o][at] = springs.damping[s];
+            let (row, at) = ((a / nx) as usize, ai as usize);
+            for (p, value) in [springs.rest[s], springs.stiffness[s], springs.damping[s]].into_iter().enumerate() {
+                let i = st.param_index(row, o, p) + at;
+                st.params[i] = value;
+            }
         }
         // A grid built by `topology::grid_springs` gives every interior vertex
         // all twelve springs; anything else is not the grid this layout assumes.
@@ -78,10 +85,65 @@ impl GridStencil {
         Some(st)
     }
 
+    /// Where row `r`'s values of parameter `p` (0 rest length, 1 stiffness,
+    /// 2 damping) for forward offset `o` start in `params`: a multiple of 16.
+    #[inline(always)]
+    fn param_index(&self, r: usize, o: usize, p: usize) -> usize {
+        ((r * 6 + o) * PARAMS + p) * self.width as usize
+    }
+
+    /// Rest lengths, stiffnesses and dampings of the springs from row `r`
+    /// along forward offset `o`: `width` values each.
+    #[inline(always)]
+    pub(crate) fn params(&self, r: usize, o: usize) -> [&[f32]; 3] {
+        let w = self.width as usize;
+        std::array::from_fn(|p| &self.params[self.param_index(r, o, p)..][..w])
+    }
+
+    /// Some spring of this cloth, at global positions `x`, is longer than
+    /// √`limit2` times its rest length, or its length is not finite: the test
+    /// of [`Springs::first_overstretched`] for each of the cloth's springs,
+    /// row by row and offset by offset in the stencil's layout (contiguous
+    /// positions, so the compiler vectorises it; no gathers by index).
+    pub(crate) fn any_overstretched(&self, x: &[Vec3], limit2: f32) -> bool {
+        any_overstretched_rows(self, x, limit2)
+    }
+
     /// True when global vertex `i` belongs to this cloth.
     #[inline]
     pub fn contains(&self, i: usize) -> bool {
         let b = self.base as usize;
         i >= b && i < b + (self.nx * self.ny) as usize
     }
+}
+
+/// Parameters per spring in [`GridStencil::params`]: rest length, stiffness, damping.
+const PARAMS: usize = 3;
+
+crate::simd::multiversion! {
+    fn any_overstretched_rows(st: &GridStencil, x: &[Vec3], limit2: f32) -> bool => any_overstretched_rows_body
+}
+
+#[inline(always)]
+#[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a <= b)` is also true for NaN, on purpose
+fn any_overstretched_rows_body(st: &GridStencil, x: &[Vec3], limit2: f32) -> bool {
+    let (nx, base) = (st.nx as usize, st.base as usize);
+    let cloth = &x[base..base + nx * st.ny as usize];
+    let mut over = false;
+    for r in 0..st.ny as usize {
+        for (o, &f) in st.forward.iter().enumerate() {
+            let a0 = r * nx;
+            let b0 = (a0 + f as usize).min(cloth.len());
+            // Columns whose neighbour along `o` lies in the cloth; the springs
+            // past them do not exist (their rest length is 0 in the layout).
+            let n = nx.min(cloth.len() - b0);
+            let (xa, xb, rest) = (&cloth[a0..a0 + n], &cloth[b0..b0 + n], &st.params(r, o)[0][..n]);
+            for ((&a, &b), &l0) in xa.iter().zip(xb).zip(rest) {
+                let l2 = crate::forces::spring_law::length_squared((b - a).to_array());
+                // A missing spring (rest length 0) is no spring; real ones are longer than 1e-9 m.
+                over |= !(l2 <= limit2 * l0 * l0) & (l0 != 0.0);
+            }
+        }
+    }
+    over
 }

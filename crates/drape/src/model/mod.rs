@@ -89,6 +89,28 @@ impl Model {
             g.place(&self.rest_positions, t, positions);
         }
     }
+    /// Some spring is longer than `limit` times its rest length, or its length
+    /// is not finite: what [`Springs::first_overstretched`] finds, without
+    /// saying which. Grid cloths are checked in the stencil's layout (several
+    /// times faster), the other springs one by one; the cloths in parallel.
+    pub fn any_overstretched(&self, positions: &[Vec3], limit: f32) -> bool {
+        let limit2 = limit * limit;
+        let mut next = 0;
+        let mut others = Vec::new();
+        for st in &self.grid_stencils {
+            others.push(next..st.springs.start);
+            next = st.springs.end;
+        }
+        others.push(next..self.springs.len());
+        let mut found = vec![false; self.grid_stencils.len() + 1];
+        crate::parallel::for_each_chunk(&mut found, 1, |k, out| {
+            out[0] = match self.grid_stencils.get(k) {
+                Some(st) => st.any_overstretched(positions, limit2),
+                None => others.iter().any(|r| self.springs.first_overstretched_in(positions, limit, r.clone()).is_some()),
+            };
+        });
+        found.contains(&true)
+    }
     /// Mean rest length of structural springs [m] (0 if there are none).
     pub fn mean_edge_length(&self) -> f32 {
         self.springs.mean_rest_length(crate::topology::SpringKind::Structural)

@@ -61,7 +61,7 @@ impl Springs {
     }
 
     /// [`Self::first_overstretched`] among the springs `range`.
-    fn first_overstretched_in(&self, positions: &[Vec3], limit: f32, range: std::ops::Range<usize>) -> Option<usize> {
+    pub(crate) fn first_overstretched_in(&self, positions: &[Vec3], limit: f32, range: std::ops::Range<usize>) -> Option<usize> {
         let l2 = limit * limit;
         range.into_iter().find(|&s| {
             let d = positions[self.b[s] as usize] - positions[self.a[s] as usize];
