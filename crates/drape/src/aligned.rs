@@ -8,9 +8,10 @@
 //! buffer keep every block on one line: aligning the stencil's rings
 //! measured +7 % on a whole scene-1 step (see `BENCHMARKS.md`).
 //!
-//! (The model's spring parameters stay in plain vectors: aligned, the 18
-//! arrays' rows all fall into the same level-1 cache sets, and the step was
-//! slower than with the rings alone.)
+//! The grid stencil's spring parameters live in one such buffer too, packed
+//! row by row. (As 18 separate aligned arrays of one size, the same row of
+//! each fell into the same level-1 cache sets, and the step was slower than
+//! with unaligned ones.)
 
 use std::ops::{Deref, DerefMut};
 
