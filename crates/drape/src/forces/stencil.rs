@@ -45,8 +45,13 @@ const RING: usize = 3;
 /// (Keeping three of each would not fit the level-1 cache at 128 columns.)
 const DEPTH: [usize; 6] = [1, 1, 2, 2, 2, 3];
 
-/// Buffers of one band.
+/// Buffers of one band. Aligned to two cache lines, so that no two bands'
+/// threads ever write to one line: with the bands' scratch side by side in
+/// a vector, one band's statistics written at every block shared a line with
+/// the next band's ring pointers, read at every row (22 % of a step on two
+/// threads, coming and going with the heap's layout).
 #[derive(Debug, Clone, Default)]
+#[repr(align(128))]
 pub struct BandScratch {
     /// Ring of rows: position x, y, z, then velocity x, y, z.
     state: [Aligned; 6],
@@ -104,7 +109,6 @@ crate::simd::multiversion! {
 fn band_body<S: Store>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: &mut BandScratch, store: &S, out: (&mut [S::A], &mut [S::B], usize)) {
     let (oa, ob, start) = out;
     let ring = Ring::new(st);
-    sc.tally = Default::default();
     let rings = sc.state.iter_mut().map(|a| (a, RING)).chain(sc.force.iter_mut().zip(DEPTH).flat_map(|(f, d)| f.iter_mut().map(move |a| (a, d))));
     for (a, depth) in rings {
         let len = ring.len(depth);
@@ -113,6 +117,8 @@ fn band_body<S: Store>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: 
             *a = Aligned::zeroed(len);
         }
     }
+    // Gathered on the stack and stored in the scratch once, at the end.
+    let mut tally = super::Tally::default();
     let first = band.start.saturating_sub(2);
     load_row(ctx, st, &ring, first, &mut sc.state);
     load_row(ctx, st, &ring, first + 1, &mut sc.state);
@@ -122,11 +128,12 @@ fn band_body<S: Store>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: 
         // reaching into the band's own rows (the band above owns, computes and
         // checks all of them): the offsets whose rings reach back that far.
         let above = band.start.saturating_sub(r);
-        sc.tally.overstretched |= springs_of_row(st, &ring, r, above, &sc.state, &mut sc.force, ctx.stretch2);
+        tally.overstretched |= springs_of_row(st, &ring, r, above, &sc.state, &mut sc.force, ctx.stretch2);
         if r >= band.start {
-            finish_row(ctx, st, &ring, r, sc, store, (&mut *oa, &mut *ob, start));
+            finish_row(ctx, st, &ring, r, sc, &mut tally, store, (&mut *oa, &mut *ob, start));
         }
     }
+    sc.tally = tally;
 }
 
 /// Copies row `r` of the positions and velocities into its ring slot
@@ -240,7 +247,8 @@ unsafe fn spring_block<const CHECK: bool>(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p:
 
 /// Sums the spring forces on row `r` and hands each vertex's total to the store.
 #[inline(always)]
-fn finish_row<S: Store>(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, sc: &mut BandScratch, store: &S, out: (&mut [S::A], &mut [S::B], usize)) {
+#[allow(clippy::too_many_arguments)]
+fn finish_row<S: Store>(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, sc: &BandScratch, tally: &mut super::Tally, store: &S, out: (&mut [S::A], &mut [S::B], usize)) {
     let (oa, ob, start) = out;
     let (ri, w) = (r as isize, ring.width);
     // Backward springs, most distant first (offsets 2nx, nx+1, nx, nx−1, 2, 1):
@@ -279,7 +287,7 @@ fn finish_row<S: Store>(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, 
             }
         };
         let f = ctx.total_lanes(g0, 0..valid, &spring, v, &m);
-        store.lanes(oa, ob, &mut sc.tally, start, g0, 0..valid, &f, x, v, &iw);
+        store.lanes(oa, ob, tally, start, g0, 0..valid, &f, x, v, &iw);
     }
 }
 
