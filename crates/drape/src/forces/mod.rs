@@ -200,9 +200,11 @@ fn banded<S: Store>(ctx: &Context, st: &GridStencil, grid: &mut GridScratch, sto
     let timed = banding.len() > 1;
     // The bands' outputs, cut unevenly: one item per thread, listed anew at
     // every step (two small allocations). Splitting by recursive
-    // `rayon::join` with no list, or reusing the times' buffer, measured
-    // 13–17 % slower on two threads, through code placement alone as far as
-    // could be told (the kernel's code was the same), so the list stays.
+    // `rayon::join` with no list, or reusing the times' buffer, once
+    // measured 13–17 % slower on two threads with the same kernel code;
+    // that was most likely the false sharing between neighbouring
+    // `BandScratch`es found later (see its doc), which moves with the heap's
+    // layout. The list is cheap, so it stays.
     let mut items = Vec::with_capacity(banding.len());
     let (mut ra, mut rb) = (ca, cb);
     for (k, sc) in grid.bands.iter_mut().enumerate() {
