@@ -61,6 +61,7 @@ impl Springs {
     }
 
     /// [`Self::first_overstretched`] among the springs `range`.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a <= b)` is also true for NaN, on purpose
     pub(crate) fn first_overstretched_in(&self, positions: &[Vec3], limit: f32, range: std::ops::Range<usize>) -> Option<usize> {
         let l2 = limit * limit;
         range.into_iter().find(|&s| {
