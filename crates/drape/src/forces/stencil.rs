@@ -178,8 +178,9 @@ fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, above: usize, state: 
             Some(s2) => {
                 for b in 0..blocks {
                     // SAFETY: b < blocks = w / LANES, the length of every row:
-                    // each is a slice `[x..x + w]` (w floats, or the slicing
-                    // panics) cut by `as_chunks::<LANES>()`.
+                    // each is w floats (`[x..x + w]` here and in `blocks6`,
+                    // `[x..][..w]` in `GridStencil::params`; or the slicing
+                    // panics) cut by `as_chunks::<LANES>()` into w / LANES.
                     over |= unsafe { spring_block::<true>(&here, &there, &p, &mut out, b, s2) };
                 }
             }

@@ -93,6 +93,11 @@ impl Model {
     /// is not finite: what [`Springs::first_overstretched`] finds, without
     /// saying which. Grid cloths are checked in the stencil's layout (several
     /// times faster), the other springs one by one; the cloths in parallel.
+    ///
+    /// # Panics
+    /// If `positions` has fewer entries than the model has vertices (as
+    /// [`Springs::first_overstretched`] does): the solver always passes its
+    /// state's.
     pub fn any_overstretched(&self, positions: &[Vec3], limit: f32) -> bool {
         let limit2 = limit * limit;
         let mut next = 0;
