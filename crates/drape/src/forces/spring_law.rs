@@ -28,6 +28,16 @@ pub fn length_squared(d: [f32; 3]) -> f32 {
     d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
 }
 
+/// A spring of squared length `l2` [m²] and rest length `rest` [m] is longer
+/// than √`limit2` times its rest length, or its length is not finite (NaN
+/// compares false, so `!(a <= b)`): the blow-up guard's stretch test, the
+/// same wherever it is made.
+#[inline(always)]
+#[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a <= b)` is also true for NaN, on purpose
+pub fn too_long(l2: f32, rest: f32, limit2: f32) -> bool {
+    !(l2 <= limit2 * rest * rest)
+}
+
 /// |d| as [`force`] computes it, bit for bit. Rest lengths are measured
 /// with it too, so a spring at its rest shape pulls with exactly zero force.
 #[inline(always)]

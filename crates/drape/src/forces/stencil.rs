@@ -215,7 +215,6 @@ fn blocks6(s: &[Aligned; 6], at: usize, w: usize) -> [&[Lane]; 6] {
 /// # Safety
 /// `b` must be less than the length of every row in `i`, `j`, `p` and `out`.
 #[inline(always)]
-#[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a <= b)` is also true for NaN, on purpose
 unsafe fn spring_block<const CHECK: bool>(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p: &[&[Lane]; 3], out: &mut [&mut [Lane]; 3], b: usize, stretch2: f32) -> bool {
     #[inline(always)]
     fn at(row: &[Lane], b: usize) -> &Lane {
@@ -236,7 +235,7 @@ unsafe fn spring_block<const CHECK: bool>(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p:
         let (fl, l2) = spring_law::force(d, dv, rest[l], k[l], c[l]);
         (f[0][l], f[1][l], f[2][l]) = (fl[0], fl[1], fl[2]);
         if CHECK {
-            over |= !(l2 <= stretch2 * rest[l] * rest[l]) & (rest[l] != 0.0);
+            over |= spring_law::too_long(l2, rest[l], stretch2) & (rest[l] != 0.0);
         }
     }
     for (comp, out) in f.into_iter().zip(out.iter_mut()) {

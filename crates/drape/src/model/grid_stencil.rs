@@ -96,8 +96,13 @@ impl GridStencil {
     /// along forward offset `o`: `width` values each.
     #[inline(always)]
     pub(crate) fn params(&self, r: usize, o: usize) -> [&[f32]; 3] {
-        let w = self.width as usize;
-        std::array::from_fn(|p| &self.params[self.param_index(r, o, p)..][..w])
+        std::array::from_fn(|p| self.param(r, o, p))
+    }
+
+    /// Parameter `p` (see [`Self::param_index`]) of the springs from row `r` along offset `o`.
+    #[inline(always)]
+    fn param(&self, r: usize, o: usize, p: usize) -> &[f32] {
+        &self.params[self.param_index(r, o, p)..][..self.width as usize]
     }
 
     /// Some spring of this cloth, at global positions `x`, is longer than
@@ -125,7 +130,6 @@ crate::simd::multiversion! {
 }
 
 #[inline(always)]
-#[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a <= b)` is also true for NaN, on purpose
 fn any_overstretched_rows_body(st: &GridStencil, x: &[Vec3], limit2: f32) -> bool {
     let (nx, base) = (st.nx as usize, st.base as usize);
     let cloth = &x[base..base + nx * st.ny as usize];
@@ -137,11 +141,11 @@ fn any_overstretched_rows_body(st: &GridStencil, x: &[Vec3], limit2: f32) -> boo
             // Columns whose neighbour along `o` lies in the cloth; the springs
             // past them do not exist (their rest length is 0 in the layout).
             let n = nx.min(cloth.len() - b0);
-            let (xa, xb, rest) = (&cloth[a0..a0 + n], &cloth[b0..b0 + n], &st.params(r, o)[0][..n]);
+            let (xa, xb, rest) = (&cloth[a0..a0 + n], &cloth[b0..b0 + n], &st.param(r, o, 0)[..n]);
             for ((&a, &b), &l0) in xa.iter().zip(xb).zip(rest) {
                 let l2 = crate::forces::spring_law::length_squared((b - a).to_array());
                 // A missing spring (rest length 0) is no spring; real ones are longer than 1e-9 m.
-                over |= !(l2 <= limit2 * l0 * l0) & (l0 != 0.0);
+                over |= crate::forces::spring_law::too_long(l2, l0, limit2) & (l0 != 0.0);
             }
         }
     }

@@ -111,7 +111,7 @@ impl Model {
         crate::parallel::for_each_chunk(&mut found, 1, |k, out| {
             out[0] = match self.grid_stencils.get(k) {
                 Some(st) => st.any_overstretched(positions, limit2),
-                None => others.iter().any(|r| self.springs.first_overstretched_in(positions, limit, r.clone()).is_some()),
+                None => others.iter().any(|r| self.springs.first_overstretched_among(positions, limit, r.clone()).is_some()),
             };
         });
         found.contains(&true)

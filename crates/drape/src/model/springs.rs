@@ -47,30 +47,29 @@ impl Springs {
     }
     /// The first spring (in order) longer than `limit` × its rest length, or
     /// whose length is not finite: a comparison of squared lengths, with no
-    /// square root or division per spring. Chunks of springs are searched in
-    /// parallel (the end of every frame waits for this check); the answer is
-    /// the first chunk's find, whatever the thread count.
+    /// square root or division per spring.
     pub fn first_overstretched(&self, positions: &[Vec3], limit: f32) -> Option<usize> {
-        /// Springs per parallel work item.
-        const CHUNK: usize = 16384;
-        let mut found = vec![None; self.len().div_ceil(CHUNK)];
-        crate::parallel::for_each_chunk(&mut found, 1, |k, out| {
-            out[0] = self.first_overstretched_in(positions, limit, k * CHUNK..((k + 1) * CHUNK).min(self.len()));
-        });
-        found.into_iter().flatten().next()
+        self.first_overstretched_among(positions, limit, 0..self.len())
     }
 
-    /// [`Self::first_overstretched`] among the springs `range`.
-    #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a <= b)` is also true for NaN, on purpose
-    pub(crate) fn first_overstretched_in(&self, positions: &[Vec3], limit: f32, range: std::ops::Range<usize>) -> Option<usize> {
-        let l2 = limit * limit;
-        range.into_iter().find(|&s| {
-            let d = positions[self.b[s] as usize] - positions[self.a[s] as usize];
-            let r = self.rest[s];
-            // `!(a <= b)` also catches NaN. The length as the force law (and
-            // the fused step's check) measures it.
-            !(crate::forces::spring_law::length_squared(d.to_array()) <= l2 * r * r)
-        })
+    /// [`Self::first_overstretched`] among the springs `range`. Chunks of
+    /// springs are searched in parallel (the end of every frame waits for
+    /// this check); the answer is the first chunk's find, whatever the
+    /// thread count.
+    pub(crate) fn first_overstretched_among(&self, positions: &[Vec3], limit: f32, range: std::ops::Range<usize>) -> Option<usize> {
+        /// Springs per parallel work item.
+        const CHUNK: usize = 16384;
+        let limit2 = limit * limit;
+        let mut found = vec![None; range.len().div_ceil(CHUNK)];
+        crate::parallel::for_each_chunk(&mut found, 1, |k, out| {
+            let first = range.start + k * CHUNK;
+            out[0] = (first..(first + CHUNK).min(range.end)).find(|&s| {
+                // The length as the force law (and the fused step's check) measures it.
+                let d = positions[self.b[s] as usize] - positions[self.a[s] as usize];
+                crate::forces::spring_law::too_long(crate::forces::spring_law::length_squared(d.to_array()), self.rest[s], limit2)
+            });
+        });
+        found.into_iter().flatten().next()
     }
 
     /// Largest ratio current length / rest length, and the spring where it occurs.
