@@ -96,6 +96,31 @@ fn draping_over_a_sphere_still_works_with_marbles() {
     assert_eq!(crossings, 0);
 }
 
+/// Regression: with marbles of 0.6 edge lengths (the default until then), a
+/// cloth draped over a sphere, its cells stretched up to 1.3×, passed through
+/// itself at 23 × 23, 25 × 25 and 28 × 28 vertices (1 to 5 crossing triangle
+/// pairs from about 2.5 s on). With the default marbles no size crosses at
+/// any time.
+#[test]
+fn marbles_of_six_tenths_of_an_edge_let_a_stretched_drape_pass_through_itself() {
+    use drape::collide::{Collider, Pose, Response, Shape};
+    for n in [23, 25, 28] {
+        let cloth = ClothSpec::grid(GridSpec::new(1.0, 1.0, n, n));
+        let centre = Vec3::new(0.0, -0.35, 0.0);
+        let sphere = Collider::fixed("ball", Shape::Sphere { radius: 0.3 }, Pose::at(centre), Response::Slide, "collider[0]").unwrap();
+        let model = ModelBuilder::new().cloth(cloth).collider(sphere).self_collision(Some(MarbleSettings::default())).build().unwrap();
+        let mut state = State::new(&model);
+        let mut solver = Solver::new(&model, SolverSettings::default());
+        for step in 1..=(SECONDS / DT).round() as u32 {
+            solver.step(&model, &mut state, DT).unwrap();
+            if step % 100 == 0 {
+                let crossings = count_self_intersections(&state.positions, &model.triangles);
+                assert_eq!(crossings, 0, "{n} x {n}, step {step}: {crossings} crossing triangle pairs");
+            }
+        }
+    }
+}
+
 /// The marble response gives the same bits with one thread and two (48 x 48
 /// vertices: the broad phase runs in more than one parallel chunk).
 #[test]

@@ -17,10 +17,10 @@ fn field_of(e: ModelError) -> String {
 }
 
 #[test]
-fn the_default_radius_is_six_tenths_of_the_edge() {
+fn the_default_radius_is_seven_tenths_of_the_edge() {
     let m = build(vec![grid(11)], MarbleSettings::default()).unwrap();
     let s = m.self_collision.as_ref().unwrap();
-    assert!((s.radius_m() - 0.06).abs() < 1e-6, "{}", s.radius_m());
+    assert!((s.radius_m() - 0.07).abs() < 1e-6, "{}", s.radius_m());
     assert_eq!(s.resolve_radius(&m), s.radius_m());
     let m = build(vec![grid(11)], MarbleSettings::default().with_radius(MarbleRadius::Absolute(0.03))).unwrap();
     assert_eq!(m.self_collision.unwrap().radius_m(), 0.03);

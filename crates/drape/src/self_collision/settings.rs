@@ -15,18 +15,23 @@ pub enum MarbleRadius {
 }
 
 impl Default for MarbleRadius {
-    /// `RelativeToEdge(0.6)`: radius r = 0.6·h. Why: a vertex of another layer
+    /// `RelativeToEdge(0.7)`: radius r = 0.7·h. Why: a vertex of another layer
     /// is furthest from a square cell's corners at the cell centre, h/√2 away,
     /// so it cannot cross there when 2r > 0.71·h; an edge of another layer that
     /// pierces the cell centre has its end points h/2 above and below it, about
     /// √(h²/2 + h²/4) = 0.87·h from the corners, so it is caught when
-    /// 2r > 0.87·h — with r = 0.6·h that holds with 38 % to spare (stretch,
-    /// off-centre crossings). The nearest pairs of a grid that no spring joins
-    /// are a knight's move apart, √5·h = 2.24·h, so at rest they are 1.9× clear
-    /// of 2r = 1.2·h and the cloth may compress to 54 % before they touch. The
-    /// cloth reads as 2r = 1.2·h thick where it folds onto itself.
+    /// 2r > 0.87·h. A cloth draped over a sphere stretches its cells by up to
+    /// 1.3×, which makes that 1.13·h: 2r = 1.4·h still holds it with 24 % to
+    /// spare, where 0.6·h (1.2·h, the default until then) kept only 6 %, and a
+    /// 23 × 23, 25 × 25 or 28 × 28 cloth draped over a sphere did pass through
+    /// itself (`tests/self_collision_pinned_middle.rs`; 0 crossings at 0.7·h
+    /// for every size from 20 to 28, 32 and 40). The nearest pairs of a grid
+    /// that no spring joins are a knight's move apart, √5·h = 2.24·h, so at
+    /// rest they are 1.6× clear of 2r = 1.4·h and the cloth may compress to
+    /// 62 % before they touch. The cloth reads as 2r = 1.4·h thick where it
+    /// folds onto itself.
     fn default() -> Self {
-        MarbleRadius::RelativeToEdge(0.6)
+        MarbleRadius::RelativeToEdge(0.7)
     }
 }
 
@@ -168,7 +173,7 @@ impl VelocityResponse {
 /// ```
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct MarbleSettings {
-    /// Marble radius. Default `RelativeToEdge(0.6)` (see [`MarbleRadius`]).
+    /// Marble radius. Default `RelativeToEdge(0.7)` (see [`MarbleRadius`]).
     pub radius: MarbleRadius,
     /// Which pairs never collide. Default [`Exemption::Auto`].
     pub exemption: Exemption,
