@@ -9,16 +9,21 @@
 //! gives the same bits at every vector width and on every processor.
 
 /// 1/√x for x > 0, and 0 for x ≤ 0 (a spring of zero length has no direction).
-/// A guess from the exponent bits, then three Newton steps
-/// y ← y·(3/2 − x/2·y²): relative error below 2e-7 over the whole normal
-/// range (f32's own 1/√x rounds to 9e-8), checked in the tests.
+/// A guess from the exponent bits, then two Newton-like steps
+/// y ← y·(a − b·x·y²) whose constants (and the guess's) minimise the largest
+/// relative error, found by `bench/inv_sqrt_constants.py` over every float
+/// in [1, 4): below 4.9e-7 over the whole normal range (four units in the
+/// last place; f32's own 1/√x rounds to 9e-8), checked in the tests. Three
+/// plain Newton steps (y·(3/2 − x/2·y²)) reached 1.5e-7, for three more
+/// operations in every spring: 5 % of a scene-1 step (BENCHMARKS.md). Rest
+/// lengths are measured with the same function, so this error never shows
+/// as a force at the rest shape; elsewhere it is far below what f32
+/// positions resolve.
 #[inline(always)]
 pub fn inv_sqrt(x: f32) -> f32 {
-    let h = 0.5 * x;
-    let mut y = f32::from_bits(0x5f37_5a86u32.wrapping_sub(x.to_bits() >> 1));
-    for _ in 0..3 {
-        y *= 1.5 - h * y * y;
-    }
+    let y = f32::from_bits(0x5f1f_fff9u32.wrapping_sub(x.to_bits() >> 1));
+    let y = y * (1.6819135 - (0.70395154 * x) * y * y);
+    let y = y * (1.5000048 - (0.5000045 * x) * y * y);
     if x > 0.0 { y } else { 0.0 }
 }
 
@@ -65,7 +70,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn inv_sqrt_is_accurate_to_two_tenths_of_a_millionth_over_the_normal_range() {
+    fn inv_sqrt_is_accurate_to_half_a_millionth_over_the_normal_range() {
         let mut x = f32::MIN_POSITIVE;
         let mut worst = 0.0f64;
         while x < 1e30 {
@@ -73,9 +78,23 @@ mod tests {
             worst = worst.max((inv_sqrt(x) as f64 - exact).abs() / exact);
             x = f32::from_bits(x.to_bits() + 4099);
         }
-        assert!(worst < 2e-7, "worst relative error {worst:e}");
+        assert!(worst < 4.9e-7, "worst relative error {worst:e}");
         assert_eq!(inv_sqrt(0.0), 0.0);
         assert_eq!(inv_sqrt(-1.0), 0.0);
+    }
+
+    #[test]
+    fn inv_sqrt_largest_error_over_every_float_of_two_octaves_is_as_documented() {
+        // The guess and the steps scale exactly by powers of 4, so [1, 4) holds every case of the normal range.
+        let (mut worst, mut at) = (0.0f64, 0.0f32);
+        for bits in 1.0f32.to_bits()..4.0f32.to_bits() {
+            let x = f32::from_bits(bits);
+            let e = (inv_sqrt(x) as f64 * (x as f64).sqrt() - 1.0).abs();
+            if e > worst {
+                (worst, at) = (e, x);
+            }
+        }
+        assert!(worst < 4.9e-7 && worst > 4.0e-7, "worst relative error {worst:e} at {at}: not what the constants were chosen for");
     }
 
     #[test]
