@@ -98,13 +98,16 @@ fn draping_over_a_sphere_still_works_with_marbles() {
 
 /// Regression: with marbles of 0.6 edge lengths (the default until then), a
 /// cloth draped over a sphere, its cells stretched up to 1.3×, passed through
-/// itself at 23 × 23, 25 × 25 and 28 × 28 vertices (1 to 5 crossing triangle
-/// pairs from about 2.5 s on). With the default marbles no size crosses at
-/// any time.
+/// itself (1 to 5 crossing triangle pairs from about 2.5 s on): at 25 × 25
+/// and 26 × 26 vertices with a three-step `inv_sqrt`, at 21 × 21, 27 × 27
+/// and 28 × 28 with the two-step one (at 23 × 23, 24 × 24 and 28 × 28 with
+/// a first choice of its constants). Which sizes depends on rounding; that
+/// some do, on the margin. With the default marbles no size crosses at any
+/// time (none of 20 … 28, 32, 40 does).
 #[test]
 fn marbles_of_six_tenths_of_an_edge_let_a_stretched_drape_pass_through_itself() {
     use drape::collide::{Collider, Pose, Response, Shape};
-    for n in [23, 25, 28] {
+    for n in [21, 23, 25, 27, 28] {
         let cloth = ClothSpec::grid(GridSpec::new(1.0, 1.0, n, n));
         let centre = Vec3::new(0.0, -0.35, 0.0);
         let sphere = Collider::fixed("ball", Shape::Sphere { radius: 0.3 }, Pose::at(centre), Response::Slide, "collider[0]").unwrap();
