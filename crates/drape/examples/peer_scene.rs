@@ -5,6 +5,9 @@
 //! Options: --scene 1|2, --n N, --threads T, --substeps S, --sim-time T [s]
 //! (overrides --substeps), --warmup W, --marbles off|back-up|separate
 //! (scene 2, default back-up), --obj FILE (final mesh), --json FILE (append).
+//! With `AB=1` (and `--features drape/experiment`) it times the two variants
+//! of an experiment wired to `drape::experiment::on` against each other,
+//! batch by batch, and prints their ratio to standard error.
 
 #[path = "../benches/common/peer_scenes.rs"]
 mod peer_scenes;
@@ -39,12 +42,26 @@ fn main() {
     let mut left = total;
     // Each full batch's rate too: on a shared host the fastest batch shows the code's own speed.
     let mut batch_rates = Vec::new();
+    // AB=1: variant A and B of an experiment (`drape::experiment`) batch by batch, A B B A …
+    let ab = std::env::var_os("AB").is_some();
+    if ab && !drape::experiment::set(false) {
+        eprintln!("AB=1 needs the library built with `--features drape/experiment`");
+        std::process::exit(2);
+    }
+    let mut ab_rates: [Vec<f64>; 2] = [Vec::new(), Vec::new()];
+    let mut batch = 0usize;
     while left > 0 {
         let count = left.min(100);
+        let b = ab && batch.div_ceil(2) % 2 == 1;
+        if ab {
+            drape::experiment::set(b);
+        }
+        batch += 1;
         let tb = Instant::now();
         let r = solver.steps(&model, &mut state, dt, count as u32).expect("the benchmark is stable");
         if count == 100 {
             batch_rates.push(count as f64 * (n * n) as f64 / tb.elapsed().as_secs_f64());
+            ab_rates[b as usize].extend(batch_rates.last());
         }
         max_overlaps = max_overlaps.max(r.marbles.most_remaining_pairs);
         left -= count;
@@ -52,6 +69,9 @@ fn main() {
     let wall = t0.elapsed().as_secs_f64();
     if std::env::var_os("PEER_SCENE_BATCHES").is_some() {
         eprintln!("batch rates: {:?}", batch_rates.iter().map(|r| format!("{r:.2e}")).collect::<Vec<_>>());
+    }
+    if ab {
+        print_ab(&mut ab_rates);
     }
     batch_rates.sort_by(f64::total_cmp);
     let fastest = batch_rates.last().copied().unwrap_or(f64::NAN);
@@ -99,4 +119,24 @@ fn main() {
         }
         std::fs::write(&path, s).expect("--obj: file can be written");
     }
+}
+
+/// The median ratio B/A of neighbouring batches (the i-th A and the i-th B
+/// of A B B A A B …) with its quartiles, and each variant's median rate.
+fn print_ab(rates: &mut [Vec<f64>; 2]) {
+    let pairs = rates[0].len().min(rates[1].len());
+    let mut ratio: Vec<f64> = (0..pairs).map(|i| rates[1][i] / rates[0][i]).collect();
+    ratio.sort_by(f64::total_cmp);
+    for r in rates.iter_mut() {
+        r.sort_by(f64::total_cmp);
+    }
+    let at = |v: &[f64], q: usize| v.get(v.len() * q / 4).copied().unwrap_or(f64::NAN);
+    eprintln!(
+        "AB: {pairs} pairs of batches, ratio B/A median {:.4} (quartiles {:.4} … {:.4}); A median {:.3e}, B median {:.3e} vertex-substeps/s",
+        at(&ratio, 2),
+        at(&ratio, 1),
+        at(&ratio, 3),
+        at(&rates[0], 2),
+        at(&rates[1], 2)
+    );
 }

@@ -23,6 +23,7 @@
 mod aligned;
 pub mod collide;
 pub mod error;
+pub mod experiment;
 pub mod forces;
 pub mod integrate;
 pub mod intersect;
