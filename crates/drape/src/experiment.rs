@@ -8,9 +8,12 @@
 //! built with `--features drape/experiment` and run with `AB=1`, flips the
 //! switch between batches of 100 steps (A B B A A B …) and prints the median
 //! ratio B/A of neighbouring batches with its quartiles (BENCHMARKS.md, "What
-//! changed in the late session"). Without the feature [`on`] is the constant
-//! `false`, so code under it compiles away; the library wires nothing to it
-//! between experiments.
+//! changed in the late session"). Read the switch outside the hot loops and
+//! pass it in as a const generic parameter: read inside a vectorised lane
+//! loop, its atomic load keeps the compiler from vectorising, and A and B
+//! both run 8× slower. Without the feature [`on`] is the constant `false`,
+//! so code under it compiles away; the library wires nothing to it between
+//! experiments.
 
 #[cfg(feature = "experiment")]
 static ON: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
