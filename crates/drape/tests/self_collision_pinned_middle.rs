@@ -65,15 +65,22 @@ fn marbles_keep_the_falling_cloth_from_passing_through_itself() {
     assert!(crossings_without > 0, "without marbles the cloth should pass through itself");
 }
 
+/// Centre of the sphere (radius 0.3 m) that [`drape_on_sphere`]'s cloth falls onto.
+const BALL: Vec3 = Vec3::new(0.0, -0.35, 0.0);
+
+/// A free n × n cloth above a sphere, default marbles on.
+fn drape_on_sphere(n: u32) -> Model {
+    use drape::collide::{Collider, Pose, Response, Shape};
+    let cloth = ClothSpec::grid(GridSpec::new(1.0, 1.0, n, n));
+    let sphere = Collider::fixed("ball", Shape::Sphere { radius: 0.3 }, Pose::at(BALL), Response::Slide, "collider[0]").unwrap();
+    ModelBuilder::new().cloth(cloth).collider(sphere).self_collision(Some(MarbleSettings::default())).build().unwrap()
+}
+
 /// A free cloth falls onto a sphere and drapes around it, its hanging sides
 /// folding against each other, marbles on.
 #[test]
 fn draping_over_a_sphere_still_works_with_marbles() {
-    use drape::collide::{Collider, Pose, Response, Shape};
-    let cloth = ClothSpec::grid(GridSpec::new(1.0, 1.0, N, N));
-    let centre = Vec3::new(0.0, -0.35, 0.0);
-    let sphere = Collider::fixed("ball", Shape::Sphere { radius: 0.3 }, Pose::at(centre), Response::Slide, "collider[0]").unwrap();
-    let model = ModelBuilder::new().cloth(cloth).collider(sphere).self_collision(Some(MarbleSettings::default())).build().unwrap();
+    let model = drape_on_sphere(N);
     let settings = model.self_collision.clone().unwrap();
     let (mut ws, mut pairs) = (sc::Workspace::default(), Vec::new());
     let (mut touching, mut marble_contacts, mut worst_overlap_pairs) = (0u64, 0u64, 0usize);
@@ -84,7 +91,7 @@ fn draping_over_a_sphere_still_works_with_marbles() {
         sc::overlapping_pairs(&model, &settings, &state.positions, &mut ws, &mut pairs);
         worst_overlap_pairs = worst_overlap_pairs.max(pairs.len());
     });
-    let inside = end.positions.iter().filter(|p| (**p - centre).length() < 0.3 - 1e-4).count();
+    let inside = end.positions.iter().filter(|p| (**p - BALL).length() < 0.3 - 1e-4).count();
     let crossings = count_self_intersections(&end.positions, &model.triangles);
     println!("drape-on-sphere {N}x{N}: sphere contacts {touching}, marble contacts {marble_contacts}, most overlapping pairs after a step {worst_overlap_pairs}, intersections {crossings}");
     assert!(touching > 0, "the cloth never reached the sphere");
@@ -106,21 +113,16 @@ fn draping_over_a_sphere_still_works_with_marbles() {
 /// time (none of 20 … 28, 32, 40 does).
 #[test]
 fn marbles_of_six_tenths_of_an_edge_let_a_stretched_drape_pass_through_itself() {
-    use drape::collide::{Collider, Pose, Response, Shape};
     for n in [21, 23, 25, 27, 28] {
-        let cloth = ClothSpec::grid(GridSpec::new(1.0, 1.0, n, n));
-        let centre = Vec3::new(0.0, -0.35, 0.0);
-        let sphere = Collider::fixed("ball", Shape::Sphere { radius: 0.3 }, Pose::at(centre), Response::Slide, "collider[0]").unwrap();
-        let model = ModelBuilder::new().cloth(cloth).collider(sphere).self_collision(Some(MarbleSettings::default())).build().unwrap();
-        let mut state = State::new(&model);
-        let mut solver = Solver::new(&model, SolverSettings::default());
-        for step in 1..=(SECONDS / DT).round() as u32 {
-            solver.step(&model, &mut state, DT).unwrap();
+        let model = drape_on_sphere(n);
+        let mut step = 0u32;
+        run(&model, |state, _| {
+            step += 1;
             if step % 100 == 0 {
                 let crossings = count_self_intersections(&state.positions, &model.triangles);
                 assert_eq!(crossings, 0, "{n} x {n}, step {step}: {crossings} crossing triangle pairs");
             }
-        }
+        });
     }
 }
 

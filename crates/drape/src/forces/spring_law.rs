@@ -36,11 +36,13 @@ pub fn length_squared(d: [f32; 3]) -> f32 {
 /// A spring of squared length `l2` [m²] and rest length `rest` [m] is longer
 /// than √`limit2` times its rest length, or its length is not finite (NaN
 /// compares false, so `!(a <= b)`): the blow-up guard's stretch test, the
-/// same wherever it is made.
+/// same wherever it is made. A rest length of 0 is no spring (a missing one
+/// in the stencil's layouts; the builder rejects real ones under 1e-9 m),
+/// never too long.
 #[inline(always)]
 #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a <= b)` is also true for NaN, on purpose
 pub fn too_long(l2: f32, rest: f32, limit2: f32) -> bool {
-    !(l2 <= limit2 * rest * rest)
+    !(l2 <= limit2 * rest * rest) & (rest != 0.0)
 }
 
 /// |d| as [`force`] computes it, bit for bit. Rest lengths are measured

@@ -235,7 +235,7 @@ unsafe fn spring_block<const CHECK: bool>(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p:
         let (fl, l2) = spring_law::force(d, dv, rest[l], k[l], c[l]);
         (f[0][l], f[1][l], f[2][l]) = (fl[0], fl[1], fl[2]);
         if CHECK {
-            over |= spring_law::too_long(l2, rest[l], stretch2) & (rest[l] != 0.0);
+            over |= spring_law::too_long(l2, rest[l], stretch2);
         }
     }
     for (comp, out) in f.into_iter().zip(out.iter_mut()) {

@@ -144,8 +144,8 @@ fn any_overstretched_rows_body(st: &GridStencil, x: &[Vec3], limit2: f32) -> boo
             let (xa, xb, rest) = (&cloth[a0..a0 + n], &cloth[b0..b0 + n], &st.param(r, o, 0)[..n]);
             for ((&a, &b), &l0) in xa.iter().zip(xb).zip(rest) {
                 let l2 = crate::forces::spring_law::length_squared((b - a).to_array());
-                // A missing spring (rest length 0) is no spring; real ones are longer than 1e-9 m.
-                over |= crate::forces::spring_law::too_long(l2, l0, limit2) & (l0 != 0.0);
+                // Missing springs have rest length 0, which `too_long` skips.
+                over |= crate::forces::spring_law::too_long(l2, l0, limit2);
             }
         }
     }
