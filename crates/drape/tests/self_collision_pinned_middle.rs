@@ -68,11 +68,15 @@ fn marbles_keep_the_falling_cloth_from_passing_through_itself() {
 /// Centre of the sphere (radius 0.3 m) that [`drape_on_sphere`]'s cloth falls onto.
 const BALL: Vec3 = Vec3::new(0.0, -0.35, 0.0);
 
-/// A free n × n cloth above a sphere, default marbles on.
+/// A free n × n cloth above a sphere with Coulomb friction (μ = 0.5),
+/// default marbles on. The friction keeps the cloth draped for the whole
+/// run: on a frictionless sphere it slid off after 1.2–2.1 s, and the
+/// tests then checked a cloth in free fall (see
+/// `a_frictionless_drape_slid_off_the_sphere_and_the_test_checked_a_falling_cloth`).
 fn drape_on_sphere(n: u32) -> Model {
     use drape::collide::{Collider, Pose, Response, Shape};
     let cloth = ClothSpec::grid(GridSpec::new(1.0, 1.0, n, n));
-    let sphere = Collider::fixed("ball", Shape::Sphere { radius: 0.3 }, Pose::at(BALL), Response::Slide, "collider[0]").unwrap();
+    let sphere = Collider::fixed("ball", Shape::Sphere { radius: 0.3 }, Pose::at(BALL), Response::Friction(0.5), "collider[0]").unwrap();
     ModelBuilder::new().cloth(cloth).collider(sphere).self_collision(Some(MarbleSettings::default())).build().unwrap()
 }
 
@@ -103,26 +107,32 @@ fn draping_over_a_sphere_still_works_with_marbles() {
     assert_eq!(crossings, 0);
 }
 
-/// Regression: with marbles of 0.6 edge lengths (the default until then), a
-/// cloth draped over a sphere, its cells stretched up to 1.3×, passed through
-/// itself (1 to 5 crossing triangle pairs from about 2.5 s on): at 25 × 25
-/// and 26 × 26 vertices with a three-step `inv_sqrt`, at 21 × 21, 27 × 27
-/// and 28 × 28 with the two-step one (at 23 × 23, 24 × 24 and 28 × 28 with
-/// a first choice of its constants). Which sizes depends on rounding; that
-/// some do, on the margin. With the default marbles no size crosses at any
-/// time (none of 20 … 28, 32, 40 does).
+/// Regression: the tests' cloth was meant to drape over the sphere, but the
+/// sphere was frictionless, so the cloth slid off after 1.2–2.1 s and fell
+/// for the rest of the 3 s. Falling, it touched itself; the default
+/// velocity response then stopped the touching vertices in mid-air, the
+/// rest of the cloth crashed into them at up to 12 m/s, and cells crumpled
+/// to 1.7 edge lengths among vertex pairs that springs exempt from the
+/// marbles: 1 to 7 crossing triangle pairs, at sizes that moved with every
+/// change of rounding (21², 23², 25², 26², 27², 28² in turn). That was
+/// first read as "0.6·h marbles are too thin for a stretched drape". The
+/// cloth now stays on the sphere (friction), and while it drapes no size
+/// crosses itself with the default marbles, checked every 100 steps; each
+/// size's cloth is asserted to be on the sphere at the end.
 #[test]
-fn marbles_of_six_tenths_of_an_edge_let_a_stretched_drape_pass_through_itself() {
+fn a_frictionless_drape_slid_off_the_sphere_and_the_test_checked_a_falling_cloth() {
     for n in [21, 23, 25, 27, 28] {
         let model = drape_on_sphere(n);
         let mut step = 0u32;
-        run(&model, |state, _| {
+        let end = run(&model, |state, _| {
             step += 1;
             if step % 100 == 0 {
                 let crossings = count_self_intersections(&state.positions, &model.triangles);
                 assert_eq!(crossings, 0, "{n} x {n}, step {step}: {crossings} crossing triangle pairs");
             }
         });
+        let lowest = end.positions.iter().map(|p| p.y).fold(f32::INFINITY, f32::min);
+        assert!(lowest > BALL.y - 1.0, "{n} x {n}: the cloth fell off the sphere (lowest vertex at y = {lowest} m)");
     }
 }
 

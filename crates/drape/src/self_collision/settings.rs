@@ -20,17 +20,16 @@ impl Default for MarbleRadius {
     /// so it cannot cross there when 2r > 0.71·h; an edge of another layer that
     /// pierces the cell centre has its end points h/2 above and below it, about
     /// √(h²/2 + h²/4) = 0.87·h from the corners, so it is caught when
-    /// 2r > 0.87·h. A cloth draped over a sphere stretches its cells by up to
-    /// 1.3×, which makes that 1.13·h: 2r = 1.4·h still holds it with 24 % to
-    /// spare, where 0.6·h (1.2·h, the default until then) kept only 6 %, and
-    /// cloths of 21² to 28² vertices draped over a sphere did pass through
-    /// themselves, which sizes depending on rounding
-    /// (`tests/self_collision_pinned_middle.rs`; 0 crossings at 0.7·h for
-    /// every size from 20 to 28, 32 and 40). The nearest pairs of a grid
-    /// that no spring joins are a knight's move apart, √5·h = 2.24·h, so at
-    /// rest they are 1.6× clear of 2r = 1.4·h and the cloth may compress to
-    /// 62 % before they touch. The cloth reads as 2r = 1.4·h thick where it
-    /// folds onto itself.
+    /// 2r > 0.87·h. Cells stretched s times make that 0.87·s·h: 2r = 1.4·h
+    /// holds up to s = 1.6 (0.6·h, the default until then, up to 1.38, and
+    /// scene 1's cloth stretches 1.35× at its pins). The nearest pairs of a
+    /// grid that no spring joins are a knight's move apart, √5·h = 2.24·h, so
+    /// at rest they are 1.6× clear of 2r = 1.4·h and the cloth may compress
+    /// to 62 % before they touch. The cloth reads as 2r = 1.4·h thick where
+    /// it folds onto itself. (The change to 0.7 was first argued from
+    /// crossings in a test's sphere drape; those came from a cloth that had
+    /// slid off the frictionless sphere and crumpled in free fall, and they
+    /// happened at 0.7·h too: `tests/self_collision_pinned_middle.rs`.)
     fn default() -> Self {
         MarbleRadius::RelativeToEdge(0.7)
     }
