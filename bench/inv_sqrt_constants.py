@@ -2,8 +2,10 @@
 """How the constants of drape's `spring_law::inv_sqrt` were chosen.
 
 1/sqrt(x) is a guess from the exponent bits, y0 = bits(R - bits(x) >> 1),
-then two steps y <- y * (a - (b * x) * y * y), all in f32 exactly as the
-Rust code evaluates them. The guess and the steps scale exactly by powers of
+then two steps y <- y * fma(-(b * x) * y, y, a), all in f32 exactly as the
+Rust code evaluates them (the fused multiply-add rounds once: here computed
+exactly in float64, where the product of two f32 and its sum with a fit,
+then rounded to f32). The guess and the steps scale exactly by powers of
 4, so every float in [1, 4) is every case of the normal range. For each
 magic number R of a short list, a Nelder-Mead search picks (a1, b1) of the
 first step that minimise the largest relative error (on every 64th float);
@@ -28,7 +30,9 @@ def guess(r, b=bits):
 
 
 def step(y, x, a, b):
-    return y * (f32(a) - (f32(b) * x) * y * y)
+    t = (f32(b) * x) * y
+    fused = (np.float64(f32(a)) - t.astype(np.float64) * y.astype(np.float64)).astype(np.float32)
+    return y * fused
 
 
 def worst(y, t):

@@ -2,15 +2,17 @@
 //!
 //! The kernels are plain loops over fixed-size lane arrays that the compiler
 //! vectorises. [`multiversion!`] makes copies of a kernel compiled with
-//! AVX-512F and with AVX2 enabled and picks one at run time, so the kernel
-//! uses 16 or 8 lanes per instruction where it can. The kernels use only IEEE
-//! add, sub, mul, div and sqrt and fuse nothing, so every copy gives the same
-//! bits. (Fused multiply–adds were tried in the spring law: they save a fifth
-//! of its operations but gave no measurable speed, so they are not used.)
+//! AVX-512F (which implies FMA) and with AVX2 and FMA enabled and picks one
+//! at run time, so the kernel uses 16 or 8 lanes per instruction where it
+//! can. The kernels use only IEEE add, sub, mul, div, sqrt and fused
+//! multiply–add, the last only where written (`f32::mul_add`, never
+//! contracted by the compiler), so every copy gives the same bits: where the
+//! processor lacks FMA, `mul_add` is the C library's correctly rounded
+//! `fmaf`, slower but bit for bit the same.
 
 /// `multiversion!(fn name<G: Bound>(args) -> R => body)` defines `name`,
 /// which calls the `#[inline(always)]` function `body` through a copy
-/// compiled for AVX-512F or AVX2 when the processor has it.
+/// compiled for AVX-512F or AVX2 with FMA when the processor has it.
 macro_rules! multiversion {
     ($(#[$m:meta])* $vis:vis fn $name:ident $(<$($g:ident: $b:path),*>)? ($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? => $body:ident) => {
         $(#[$m])*
@@ -21,7 +23,7 @@ macro_rules! multiversion {
                 fn wide $(<$($g: $b),*>)? ($($arg: $ty),*) $(-> $ret)? {
                     $body($($arg),*)
                 }
-                #[target_feature(enable = "avx2")]
+                #[target_feature(enable = "avx2,fma")]
                 fn mid $(<$($g: $b),*>)? ($($arg: $ty),*) $(-> $ret)? {
                     $body($($arg),*)
                 }
@@ -29,8 +31,8 @@ macro_rules! multiversion {
                     // SAFETY: the processor supports AVX-512F, checked just above.
                     return unsafe { wide($($arg),*) };
                 }
-                if std::arch::is_x86_feature_detected!("avx2") {
-                    // SAFETY: the processor supports AVX2, checked just above.
+                if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+                    // SAFETY: the processor supports AVX2 and FMA, checked just above.
                     return unsafe { mid($($arg),*) };
                 }
             }

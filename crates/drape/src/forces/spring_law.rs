@@ -5,14 +5,20 @@
 //! reciprocal length comes from [`inv_sqrt`], which uses only IEEE
 //! multiplications, subtractions and integer bit operations: no square root
 //! and no division, the two slowest vector instructions (on AVX-512 they
-//! cost more than the rest of the spring together). It fuses nothing, so it
-//! gives the same bits at every vector width and on every processor.
+//! cost more than the rest of the spring together). Its sums of products are
+//! fused multiply–adds (`f32::mul_add`: one rounding, the IEEE operation),
+//! a sixth fewer vector operations in the spring loops and 3–5 % of a
+//! scene-1 step (BENCHMARKS.md). Being one IEEE operation, `mul_add` gives
+//! the same bits at every vector width and on every processor: one
+//! instruction in the kernels' AVX-512 and AVX2 copies (`crate::simd`), the
+//! C library's correctly rounded `fmaf` where the processor has no FMA.
 
 /// 1/√x for x > 0, and 0 for x ≤ 0 (a spring of zero length has no direction).
 /// A guess from the exponent bits, then two Newton-like steps
-/// y ← y·(a − b·x·y²) whose constants (and the guess's) minimise the largest
-/// relative error, found by `bench/inv_sqrt_constants.py` over every float
-/// in [1, 4): below 4.9e-7 over the whole normal range (four units in the
+/// y ← y·(a − b·x·y²), the bracket one fused multiply–add, whose constants
+/// (and the guess's) minimise the largest relative error, found by
+/// `bench/inv_sqrt_constants.py` over every float in [1, 4): 4.57e-7
+/// over the whole normal range (four units in the
 /// last place; f32's own 1/√x rounds to 9e-8), checked in the tests. Three
 /// plain Newton steps (y·(3/2 − x/2·y²)) reached 1.5e-7, for three more
 /// operations in every spring: 5 % of a scene-1 step (BENCHMARKS.md). Rest
@@ -21,16 +27,16 @@
 /// positions resolve.
 #[inline(always)]
 pub fn inv_sqrt(x: f32) -> f32 {
-    let y = f32::from_bits(0x5f1f_fff9u32.wrapping_sub(x.to_bits() >> 1));
-    let y = y * (1.6819135 - (0.70395154 * x) * y * y);
-    let y = y * (1.5000048 - (0.5000045 * x) * y * y);
+    let y = f32::from_bits(0x5f1f_fff0u32.wrapping_sub(x.to_bits() >> 1));
+    let y = y * (-(0.70395285 * x) * y).mul_add(y, 1.6819146);
+    let y = y * (-(0.50000936 * x) * y).mul_add(y, 1.5000097);
     if x > 0.0 { y } else { 0.0 }
 }
 
 /// |d|², as [`force`] computes it.
 #[inline(always)]
 pub fn length_squared(d: [f32; 3]) -> f32 {
-    d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
+    d[2].mul_add(d[2], d[1].mul_add(d[1], d[0] * d[0]))
 }
 
 /// A spring of squared length `l2` [m²] and rest length `rest` [m] is longer
@@ -62,8 +68,8 @@ pub fn force(d: [f32; 3], dv: [f32; 3], rest: f32, k: f32, c: f32) -> ([f32; 3],
     let inv = inv_sqrt(l2);
     let len = l2 * inv;
     let n = [d[0] * inv, d[1] * inv, d[2] * inv];
-    let rel = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2];
-    let mag = k * (len - rest) + c * rel;
+    let rel = dv[2].mul_add(n[2], dv[1].mul_add(n[1], dv[0] * n[0]));
+    let mag = k.mul_add(len - rest, c * rel);
     ([mag * n[0], mag * n[1], mag * n[2]], l2)
 }
 
@@ -80,7 +86,7 @@ mod tests {
             worst = worst.max((inv_sqrt(x) as f64 - exact).abs() / exact);
             x = f32::from_bits(x.to_bits() + 4099);
         }
-        assert!(worst < 4.9e-7, "worst relative error {worst:e}");
+        assert!(worst < 4.6e-7, "worst relative error {worst:e}");
         assert_eq!(inv_sqrt(0.0), 0.0);
         assert_eq!(inv_sqrt(-1.0), 0.0);
     }
@@ -96,7 +102,43 @@ mod tests {
                 (worst, at) = (e, x);
             }
         }
-        assert!(worst < 4.9e-7 && worst > 4.0e-7, "worst relative error {worst:e} at {at}: not what the constants were chosen for");
+        assert!(worst < 4.6e-7 && worst > 4.5e-7, "worst relative error {worst:e} at {at}: not what the constants were chosen for");
+    }
+
+    /// The claim that lets the law use `mul_add`: the FMA instruction (the
+    /// kernels' AVX-512 and AVX2 copies) and the library `fmaf` a plain build
+    /// calls give the same bits.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn force_has_the_same_bits_with_and_without_fma_instructions() {
+        #[target_feature(enable = "fma")]
+        fn fused(d: [f32; 3], dv: [f32; 3], p: [f32; 3]) -> ([f32; 3], f32) {
+            force(d, dv, p[0], p[1], p[2])
+        }
+        if !std::arch::is_x86_feature_detected!("fma") {
+            return;
+        }
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
+        };
+        let mut fused_count = 0;
+        for _ in 0..100_000 {
+            let d = [next() * 0.05, next() * 0.05, next() * 0.05];
+            let dv = [next(), next(), next()];
+            let p = [0.04 * (1.0 + 0.1 * next()), 500.0, 0.02];
+            let plain = force(d, dv, p[0], p[1], p[2]);
+            // SAFETY: the processor has FMA, checked above.
+            let with = unsafe { fused(d, dv, p) };
+            assert_eq!(plain.0.map(f32::to_bits), with.0.map(f32::to_bits), "{d:?} {dv:?}");
+            assert_eq!(plain.1.to_bits(), with.1.to_bits());
+            // Not a tautology: a separate multiply and add would differ.
+            fused_count += (d[2].mul_add(d[2], d[1] * d[1]) != d[2] * d[2] + d[1] * d[1]) as u32;
+        }
+        assert!(fused_count > 1000, "inputs where fusing changes the result: {fused_count}");
     }
 
     #[test]
