@@ -128,7 +128,14 @@ impl Default for MarbleResponse {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum VelocityResponse {
     /// The default, the notes' simplest choice: moved vertices come to rest.
-    /// It damps contacts strongly, so folds settle instead of bouncing.
+    /// It damps contacts strongly, so folds settle instead of bouncing. Rest
+    /// is in the world's frame: where a cloth that nothing holds presses on
+    /// itself (a crumpled fold), its touching vertices are stopped at every
+    /// step and the cloth hangs in mid-air. Cloths of 21² to 28² vertices
+    /// that slid off a frictionless sphere and crumpled in free fall ended
+    /// hovering at 7 of 9 sizes; with `Bounce { restitution: 0.0 }` all kept
+    /// falling (it costs time: scene 2 at 128² ran about 0.7× as fast in
+    /// one run each, its contacts lasting longer). For cloth in flight use `Bounce`.
     #[default]
     Zero,
     /// For each colliding pair, the relative velocity along the line between
