@@ -9,10 +9,19 @@
 //! contracted by the compiler), so every copy gives the same bits: where the
 //! processor lacks FMA, `mul_add` is the C library's correctly rounded
 //! `fmaf`, slower but bit for bit the same.
+//!
+//! The few steps the compiler does not vectorise well by itself (the
+//! AoS ↔ SoA copies and the lane masks) are the methods of an [`Isa`]: each
+//! copy of a kernel gets its own as a value, [`Avx512`] in the AVX-512 copy
+//! and [`Plain`] (lane by lane) in the others, so the choice is made once
+//! per kernel call and the AVX-512 versions inline into the kernel. Asked
+//! of the processor at every block instead, the choice cost 5 % of a
+//! scene-1 step (BENCHMARKS.md).
 
 /// `multiversion!(fn name<G: Bound>(args) -> R => body)` defines `name`,
-/// which calls the `#[inline(always)]` function `body` through a copy
-/// compiled for AVX-512F or AVX2 with FMA when the processor has it.
+/// which calls the `#[inline(always)]` function `body(isa, args)` through a
+/// copy compiled for AVX-512F (with `isa` = [`Avx512`]) or for AVX2 with FMA
+/// (with [`Plain`]) when the processor has it, else plainly (with [`Plain`]).
 macro_rules! multiversion {
     ($(#[$m:meta])* $vis:vis fn $name:ident $(<$($g:ident: $b:path),*>)? ($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? => $body:ident) => {
         $(#[$m])*
@@ -21,11 +30,12 @@ macro_rules! multiversion {
             {
                 #[target_feature(enable = "avx512f")]
                 fn wide $(<$($g: $b),*>)? ($($arg: $ty),*) $(-> $ret)? {
-                    $body($($arg),*)
+                    // SAFETY: `wide` is only called once AVX-512F is detected (below).
+                    $body(unsafe { crate::simd::Avx512::new_unchecked() }, $($arg),*)
                 }
                 #[target_feature(enable = "avx2,fma")]
                 fn mid $(<$($g: $b),*>)? ($($arg: $ty),*) $(-> $ret)? {
-                    $body($($arg),*)
+                    $body(crate::simd::Plain, $($arg),*)
                 }
                 if std::arch::is_x86_feature_detected!("avx512f") {
                     // SAFETY: the processor supports AVX-512F, checked just above.
@@ -36,82 +46,139 @@ macro_rules! multiversion {
                     return unsafe { mid($($arg),*) };
                 }
             }
-            $body($($arg),*)
+            $body(crate::simd::Plain, $($arg),*)
         }
     };
 }
 
 pub(crate) use multiversion;
 
-/// Splits x0 y0 z0 x1 y1 z1 … into `x`, `y`, `z` (as many as `x` holds; `src`
-/// holds three times that). Whole blocks of 16 go through AVX-512 shuffles
-/// when the processor has them, the rest one by one: the same values either way.
-#[inline(always)]
-pub(crate) fn deinterleave3(src: &[f32], x: &mut [f32], y: &mut [f32], z: &mut [f32]) {
-    let n = x.len().min(y.len()).min(z.len()).min(src.len() / 3);
-    #[allow(unused_mut)]
-    let mut done = 0;
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx512f") {
-        // SAFETY: the processor supports AVX-512F, checked just above.
-        done = unsafe { avx512::deinterleave3(&src[..3 * n], &mut x[..n], &mut y[..n], &mut z[..n]) };
+/// The vector steps a kernel copy may use. Every implementation gives the
+/// same values; they differ only in the instructions.
+pub(crate) trait Isa: Copy {
+    /// Splits x0 y0 z0 x1 y1 z1 … into `x`, `y`, `z` (as many as `x` holds;
+    /// `src` holds three times that).
+    fn deinterleave3(self, src: &[f32], x: &mut [f32], y: &mut [f32], z: &mut [f32]);
+    /// The inverse of [`Isa::deinterleave3`] for one block of 16: writes x0 y0 z0 … x15 y15 z15.
+    fn interleave3(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], out: &mut [f32; 48]);
+    /// Bit l set when `a[l] != 0` (true for NaN).
+    fn mask_nonzero(self, a: &[f32; 16]) -> u32;
+    /// Bit l set when the point (`x[l]`, `y[l]`, `z[l]`) is within
+    /// √`bound2` of `centre`: d² = (dx·dx + dy·dy) + dz·dz ≤ `bound2`, in
+    /// that order (false for NaN).
+    fn mask_within(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], centre: [f32; 3], bound2: f32) -> u32;
+}
+
+/// Lane by lane: any processor.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Plain;
+
+/// AVX-512F shuffles and mask comparisons. A value exists only where the
+/// processor has AVX-512F ([`Avx512::detect`], or the promise of
+/// [`Avx512::new_unchecked`]), which is what makes its methods sound.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Avx512(());
+
+impl Avx512 {
+    /// # Safety
+    /// The processor must support AVX-512F.
+    #[inline(always)]
+    pub(crate) unsafe fn new_unchecked() -> Avx512 {
+        Avx512(())
     }
-    for i in done..n {
-        (x[i], y[i], z[i]) = (src[3 * i], src[3 * i + 1], src[3 * i + 2]);
+    /// `Some` where the processor supports AVX-512F.
+    #[cfg(test)]
+    pub(crate) fn detect() -> Option<Avx512> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            return Some(Avx512(()));
+        }
+        None
     }
 }
 
-/// The inverse of [`deinterleave3`] for one block of 16: writes x0 y0 z0 … x15 y15 z15.
-#[inline(always)]
-pub(crate) fn interleave3(x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], out: &mut [f32; 48]) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx512f") {
-        // SAFETY: the processor supports AVX-512F, checked just above.
-        unsafe { avx512::interleave3(x, y, z, out) };
-        return;
+impl Isa for Plain {
+    #[inline(always)]
+    fn deinterleave3(self, src: &[f32], x: &mut [f32], y: &mut [f32], z: &mut [f32]) {
+        let n = x.len().min(y.len()).min(z.len()).min(src.len() / 3);
+        for i in 0..n {
+            (x[i], y[i], z[i]) = (src[3 * i], src[3 * i + 1], src[3 * i + 2]);
+        }
     }
-    for l in 0..16 {
-        (out[3 * l], out[3 * l + 1], out[3 * l + 2]) = (x[l], y[l], z[l]);
+    #[inline(always)]
+    fn interleave3(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], out: &mut [f32; 48]) {
+        for l in 0..16 {
+            (out[3 * l], out[3 * l + 1], out[3 * l + 2]) = (x[l], y[l], z[l]);
+        }
+    }
+    #[inline(always)]
+    fn mask_nonzero(self, a: &[f32; 16]) -> u32 {
+        let mut m = 0;
+        for (l, x) in a.iter().enumerate() {
+            m |= ((*x != 0.0) as u32) << l;
+        }
+        m
+    }
+    /// Not inlined: inlined, the compiler hoisted parts of this loop out of
+    /// the caller's loop over colliders, and the loads then stalled on the
+    /// stores just before them.
+    #[inline(never)]
+    fn mask_within(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], centre: [f32; 3], bound2: f32) -> u32 {
+        let mut m = 0;
+        for l in 0..16 {
+            let (dx, dy, dz) = (x[l] - centre[0], y[l] - centre[1], z[l] - centre[2]);
+            m |= (((dx * dx + dy * dy) + dz * dz <= bound2) as u32) << l;
+        }
+        m
     }
 }
 
-/// Bit l set when `a[l] != 0` (true for NaN): one vector comparison where
-/// the processor has AVX-512. (Left to the compiler, a mask of 16 lanes
-/// comes out as pieces of 8, 4, 2 and 1 lanes.)
-#[inline(always)]
-pub(crate) fn mask_nonzero(a: &[f32; 16]) -> u32 {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx512f") {
-        // SAFETY: the processor supports AVX-512F, checked just above.
-        return unsafe { avx512::mask_nonzero(a) };
+#[cfg(target_arch = "x86_64")]
+impl Isa for Avx512 {
+    /// Whole blocks of 16 through shuffles, the rest one by one.
+    #[inline(always)]
+    fn deinterleave3(self, src: &[f32], x: &mut [f32], y: &mut [f32], z: &mut [f32]) {
+        let n = x.len().min(y.len()).min(z.len()).min(src.len() / 3);
+        // SAFETY: an `Avx512` exists only where the processor supports AVX-512F.
+        let done = unsafe { avx512::deinterleave3(&src[..3 * n], &mut x[..n], &mut y[..n], &mut z[..n]) };
+        Plain.deinterleave3(&src[3 * done..3 * n], &mut x[done..n], &mut y[done..n], &mut z[done..n]);
     }
-    let mut m = 0;
-    for (l, x) in a.iter().enumerate() {
-        m |= ((*x != 0.0) as u32) << l;
+    #[inline(always)]
+    fn interleave3(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], out: &mut [f32; 48]) {
+        // SAFETY: as above.
+        unsafe { avx512::interleave3(x, y, z, out) }
     }
-    m
+    /// One vector comparison (left to the compiler, a mask of 16 lanes comes
+    /// out as pieces of 8, 4, 2 and 1 lanes).
+    #[inline(always)]
+    fn mask_nonzero(self, a: &[f32; 16]) -> u32 {
+        // SAFETY: as above.
+        unsafe { avx512::mask_nonzero(a) }
+    }
+    /// One pass of vector operations that stays in registers.
+    #[inline(always)]
+    fn mask_within(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], centre: [f32; 3], bound2: f32) -> u32 {
+        // SAFETY: as above.
+        unsafe { avx512::mask_within(x, y, z, centre, bound2) }
+    }
 }
 
-/// Bit l set when the point (`x[l]`, `y[l]`, `z[l]`) is within √`bound2` of
-/// `centre`: d² = (dx·dx + dy·dy) + dz·dz ≤ `bound2`, in that order (false
-/// for NaN). One pass of vector operations where the processor has AVX-512;
-/// left to the compiler, this came out as pieces of 8, 4, 2 and 1 lanes
-/// whose loads stalled on the stores just before them (a sixth of a step).
-/// Not inlined: inlined, the compiler hoisted parts of the lane-by-lane
-/// fallback out of the caller's loop over colliders, with the same stalls.
-#[inline(never)]
-pub(crate) fn mask_within(x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], centre: [f32; 3], bound2: f32) -> u32 {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx512f") {
-        // SAFETY: the processor supports AVX-512F, checked just above.
-        return unsafe { avx512::mask_within(x, y, z, centre, bound2) };
+/// Off x86-64 no `Avx512` is ever made ([`Avx512::new_unchecked`]'s
+/// contract); the methods are the plain ones.
+#[cfg(not(target_arch = "x86_64"))]
+impl Isa for Avx512 {
+    fn deinterleave3(self, src: &[f32], x: &mut [f32], y: &mut [f32], z: &mut [f32]) {
+        Plain.deinterleave3(src, x, y, z)
     }
-    let mut m = 0;
-    for l in 0..16 {
-        let (dx, dy, dz) = (x[l] - centre[0], y[l] - centre[1], z[l] - centre[2]);
-        m |= (((dx * dx + dy * dy) + dz * dz <= bound2) as u32) << l;
+    fn interleave3(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], out: &mut [f32; 48]) {
+        Plain.interleave3(x, y, z, out)
     }
-    m
+    fn mask_nonzero(self, a: &[f32; 16]) -> u32 {
+        Plain.mask_nonzero(a)
+    }
+    fn mask_within(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], centre: [f32; 3], bound2: f32) -> u32 {
+        Plain.mask_within(x, y, z, centre, bound2)
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -228,6 +295,16 @@ mod avx512 {
 
 #[cfg(test)]
 mod tests {
+    use super::{Avx512, Isa, Plain};
+
+    /// Runs `check` with the plain steps and, where the processor has them, the AVX-512 ones.
+    fn each_isa(check: impl Fn(&dyn Fn(&[f32; 16]) -> u32, &str, &dyn Fn(&[f32; 16], &[f32; 16], &[f32; 16], [f32; 3], f32) -> u32)) {
+        check(&|a| Plain.mask_nonzero(a), "plain", &|x, y, z, c, b| Plain.mask_within(x, y, z, c, b));
+        if let Some(w) = Avx512::detect() {
+            check(&|a| w.mask_nonzero(a), "avx512", &|x, y, z, c, b| w.mask_within(x, y, z, c, b));
+        }
+    }
+
     #[test]
     fn masks_agree_with_the_lane_by_lane_comparisons() {
         let mut a = [0.0f32; 16];
@@ -236,39 +313,48 @@ mod tests {
         }
         (a[3], a[9], a[12]) = (f32::NAN, -0.0, f32::INFINITY);
         let want = (0..16).fold(0u32, |m, l| m | (((a[l] != 0.0) as u32) << l));
-        assert_eq!(super::mask_nonzero(&a), want);
         // Points around a centre, one on the sphere of radius 2 exactly, and NaN lanes.
         let (mut x, mut y, mut z) = ([0.0f32; 16], [0.0f32; 16], [0.0f32; 16]);
         for l in 0..16 {
             (x[l], y[l], z[l]) = (1.0 + 0.3 * l as f32, -2.0 + 0.1 * l as f32, 0.5 * (l % 3) as f32);
         }
         (x[4], y[4], z[4], x[7], z[11]) = (3.0, 0.0, 0.0, f32::NAN, f32::INFINITY);
-        for bound2 in [0.0, 4.0, 5.3, 30.0, f32::NAN] {
-            let want = (0..16).fold(0u32, |m, l| {
-                let d2 = (x[l] - 1.0).powi(2) + y[l].powi(2) + z[l].powi(2);
-                m | (((d2 <= bound2) as u32) << l)
-            });
-            let got = super::mask_within(&x, &y, &z, [1.0, 0.0, 0.0], bound2);
-            assert_eq!(got, want, "bound² {bound2}: {got:016b} against {want:016b}");
-        }
-        assert_ne!(super::mask_within(&x, &y, &z, [1.0, 0.0, 0.0], 4.0) & (1 << 4), 0, "a point exactly on the bound is within");
+        each_isa(|nonzero, name, within| {
+            assert_eq!(nonzero(&a), want, "{name}");
+            for bound2 in [0.0, 4.0, 5.3, 30.0, f32::NAN] {
+                let want = (0..16).fold(0u32, |m, l| {
+                    let d2 = (x[l] - 1.0).powi(2) + y[l].powi(2) + z[l].powi(2);
+                    m | (((d2 <= bound2) as u32) << l)
+                });
+                let got = within(&x, &y, &z, [1.0, 0.0, 0.0], bound2);
+                assert_eq!(got, want, "{name}, bound² {bound2}: {got:016b} against {want:016b}");
+            }
+            assert_ne!(within(&x, &y, &z, [1.0, 0.0, 0.0], 4.0) & (1 << 4), 0, "{name}: a point exactly on the bound is within");
+        });
     }
 
-    #[test]
-    fn interleave_and_deinterleave_are_inverse_and_exact() {
+    fn interleave_round_trip(isa: impl Isa) {
         for n in [0usize, 5, 16, 37, 64] {
             let src: Vec<f32> = (0..3 * n).map(|i| i as f32 * 1.5 - 7.0).collect();
             let (mut x, mut y, mut z) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-            super::deinterleave3(&src, &mut x, &mut y, &mut z);
+            isa.deinterleave3(&src, &mut x, &mut y, &mut z);
             for i in 0..n {
-                assert_eq!((x[i], y[i], z[i]), (src[3 * i], src[3 * i + 1], src[3 * i + 2]), "n {n}, vertex {i}");
+                assert_eq!((x[i], y[i], z[i]), (src[3 * i], src[3 * i + 1], src[3 * i + 2]), "{}: n {n}, vertex {i}", std::any::type_name_of_val(&isa));
             }
             for b in 0..n / 16 {
                 let mut out = [0.0f32; 48];
                 let r = 16 * b..16 * b + 16;
-                super::interleave3(x[r.clone()].try_into().unwrap(), y[r.clone()].try_into().unwrap(), z[r].try_into().unwrap(), &mut out);
+                isa.interleave3(x[r.clone()].try_into().unwrap(), y[r.clone()].try_into().unwrap(), z[r].try_into().unwrap(), &mut out);
                 assert_eq!(&out[..], &src[48 * b..48 * b + 48], "n {n}, block {b}");
             }
+        }
+    }
+
+    #[test]
+    fn interleave_and_deinterleave_are_inverse_and_exact() {
+        interleave_round_trip(Plain);
+        if let Some(w) = Avx512::detect() {
+            interleave_round_trip(w);
         }
     }
 }

@@ -253,6 +253,6 @@ crate::simd::multiversion! {
 }
 
 #[inline(always)]
-fn finite_floats_body(flat: &[f32]) -> bool {
+fn finite_floats_body(_: impl crate::simd::Isa, flat: &[f32]) -> bool {
     flat.chunks(1024).all(|c| c.iter().fold(true, |ok, x| ok & x.is_finite()))
 }

@@ -67,14 +67,14 @@ impl<'m> StepContacts<'m> {
     /// Bit l set when lane l of the block of end-of-step positions `x` may be
     /// in contact with some collider (inside its bounding ball).
     #[inline(always)]
-    pub fn candidates(&self, x: [&[f32; LANES]; 3]) -> u32 {
+    pub(crate) fn candidates(&self, isa: impl crate::simd::Isa, x: [&[f32; LANES]; 3]) -> u32 {
         if self.colliders.len() > STACK_FRAMES {
             return u32::MAX;
         }
         let mut mask = 0u32;
         for b in &self.bounds[..self.colliders.len()] {
             let Some((c, reach2)) = *b else { return u32::MAX };
-            mask |= crate::simd::mask_within(x[0], x[1], x[2], c.to_array(), reach2);
+            mask |= isa.mask_within(x[0], x[1], x[2], c.to_array(), reach2);
         }
         mask
     }

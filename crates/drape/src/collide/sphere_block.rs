@@ -87,13 +87,14 @@ struct Outcome {
 }
 
 #[inline(always)]
-fn resolve_body(sphere: &SphereBlock, todo: u32, passes: u32, s: [&Lane; 3], x: &mut [Lane; 3], v: &mut [Lane; 3], stats: &mut ContactStats) -> u32 {
+#[allow(clippy::too_many_arguments)]
+fn resolve_body(isa: impl crate::simd::Isa, sphere: &SphereBlock, todo: u32, passes: u32, s: [&Lane; 3], x: &mut [Lane; 3], v: &mut [Lane; 3], stats: &mut ContactStats) -> u32 {
     let o = match sphere.response {
         Response::Stick => sphere.lanes::<STICK>(0.0, s, x, v),
         Response::Slide => sphere.lanes::<SLIDE>(0.0, s, x, v),
         Response::Friction(mu) => sphere.lanes::<FRICTION>(mu, s, x, v),
     };
-    let (hit, again, odd) = (crate::simd::mask_nonzero(&o.hit) & todo, crate::simd::mask_nonzero(&o.again), crate::simd::mask_nonzero(&o.odd) & todo);
+    let (hit, again, odd) = (isa.mask_nonzero(&o.hit) & todo, isa.mask_nonzero(&o.again), isa.mask_nonzero(&o.odd) & todo);
     let handed_back = odd | if passes > 1 { hit & again } else { 0 };
     let mut done = hit & !handed_back;
     stats.contacts += done.count_ones();

@@ -236,7 +236,7 @@ crate::simd::multiversion! {
 }
 
 #[inline(always)]
-fn gather_chunk_body<S: Store>(ctx: &Context, store: &S, first: usize, ca: &mut [S::A], cb: &mut [S::B], acc: &mut Tally) {
+fn gather_chunk_body<I: crate::simd::Isa, S: Store>(_: I, ctx: &Context, store: &S, first: usize, ca: &mut [S::A], cb: &mut [S::B], acc: &mut Tally) {
     for i in first..first + ca.len() {
         let (spring, longest2) = springs::gather(&ctx.model.gather, ctx.x, ctx.v, i);
         acc.overstretched |= ctx.stretch2.is_some_and(|s2| longest2 > s2);

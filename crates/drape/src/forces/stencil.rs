@@ -30,6 +30,7 @@ use crate::aligned::Aligned;
 use super::spring_law;
 use super::store::Store;
 use crate::model::GridStencil;
+use crate::simd::Isa;
 use std::ops::Range;
 
 /// Lanes per block.
@@ -106,7 +107,7 @@ crate::simd::multiversion! {
 }
 
 #[inline(always)]
-fn band_body<S: Store>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: &mut BandScratch, store: &S, out: (&mut [S::A], &mut [S::B], usize)) {
+fn band_body<I: Isa, S: Store>(isa: I, ctx: &Context, st: &GridStencil, band: Range<usize>, sc: &mut BandScratch, store: &S, out: (&mut [S::A], &mut [S::B], usize)) {
     let (oa, ob, start) = out;
     let ring = Ring::new(st);
     let rings = sc.state.iter_mut().map(|a| (a, RING)).chain(sc.force.iter_mut().zip(DEPTH).flat_map(|(f, d)| f.iter_mut().map(move |a| (a, d))));
@@ -120,17 +121,17 @@ fn band_body<S: Store>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: 
     // Gathered on the stack and stored in the scratch once, at the end.
     let mut tally = super::Tally::default();
     let first = band.start.saturating_sub(2);
-    load_row(ctx, st, &ring, first, &mut sc.state);
-    load_row(ctx, st, &ring, first + 1, &mut sc.state);
+    load_row(isa, ctx, st, &ring, first, &mut sc.state);
+    load_row(isa, ctx, st, &ring, first + 1, &mut sc.state);
     for r in first..band.end {
-        load_row(ctx, st, &ring, r + 2, &mut sc.state);
+        load_row(isa, ctx, st, &ring, r + 2, &mut sc.state);
         // A halo row, `above` rows over the band, needs only the springs
         // reaching into the band's own rows (the band above owns, computes and
         // checks all of them): the offsets whose rings reach back that far.
         let above = band.start.saturating_sub(r);
         tally.overstretched |= springs_of_row(st, &ring, r, above, &sc.state, &mut sc.force, ctx.stretch2);
         if r >= band.start {
-            finish_row(ctx, st, &ring, r, sc, &mut tally, store, (&mut *oa, &mut *ob, start));
+            finish_row(isa, ctx, st, &ring, r, sc, &mut tally, store, (&mut *oa, &mut *ob, start));
         }
     }
     sc.tally = tally;
@@ -139,7 +140,7 @@ fn band_body<S: Store>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: 
 /// Copies row `r` of the positions and velocities into its ring slot
 /// (zeros past the last row, where only missing springs look).
 #[inline(always)]
-fn load_row(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, state: &mut [Aligned; 6]) {
+fn load_row(isa: impl Isa, ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, state: &mut [Aligned; 6]) {
     let at = ring.row(r as isize);
     let [px, py, pz, vx, vy, vz] = state;
     if r >= ring.ny {
@@ -151,8 +152,8 @@ fn load_row(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, state: &mut 
     let g = st.base as usize + r * ring.nx;
     let cells = g..g + ring.nx;
     let (x, v) = (&ctx.x[cells.clone()], &ctx.v[cells]);
-    crate::simd::deinterleave3(bytemuck::cast_slice(x), &mut px[at..at + ring.nx], &mut py[at..at + ring.nx], &mut pz[at..at + ring.nx]);
-    crate::simd::deinterleave3(bytemuck::cast_slice(v), &mut vx[at..at + ring.nx], &mut vy[at..at + ring.nx], &mut vz[at..at + ring.nx]);
+    isa.deinterleave3(bytemuck::cast_slice(x), &mut px[at..at + ring.nx], &mut py[at..at + ring.nx], &mut pz[at..at + ring.nx]);
+    isa.deinterleave3(bytemuck::cast_slice(v), &mut vx[at..at + ring.nx], &mut vy[at..at + ring.nx], &mut vz[at..at + ring.nx]);
 }
 
 /// Forces of the springs from row `r` to their six forward neighbours; true
@@ -248,7 +249,7 @@ unsafe fn spring_block<const CHECK: bool>(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p:
 /// Sums the spring forces on row `r` and hands each vertex's total to the store.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn finish_row<S: Store>(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, sc: &BandScratch, tally: &mut super::Tally, store: &S, out: (&mut [S::A], &mut [S::B], usize)) {
+fn finish_row<I: Isa, S: Store>(isa: I, ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, sc: &BandScratch, tally: &mut super::Tally, store: &S, out: (&mut [S::A], &mut [S::B], usize)) {
     let (oa, ob, start) = out;
     let (ri, w) = (r as isize, ring.width);
     // Backward springs, most distant first (offsets 2nx, nx+1, nx, nx−1, 2, 1):
@@ -287,7 +288,7 @@ fn finish_row<S: Store>(ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, 
             }
         };
         let f = ctx.total_lanes(g0, 0..valid, &spring, v, &m);
-        store.lanes(oa, ob, tally, start, g0, 0..valid, &f, x, v, &iw);
+        store.lanes(isa, oa, ob, tally, start, g0, 0..valid, &f, x, v, &iw);
     }
 }
 

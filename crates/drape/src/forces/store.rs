@@ -4,6 +4,7 @@
 use super::stencil::{LANES, Lane};
 use super::Tally;
 use crate::collide::StepContacts;
+use crate::simd::Isa;
 use glam::Vec3;
 use std::ops::Range;
 
@@ -16,7 +17,7 @@ pub(crate) trait Store: Sync {
     /// Lanes `lanes` of the block starting at global vertex `g0`, with the
     /// block's forces, positions, velocities and inverse masses as lanes.
     #[allow(clippy::too_many_arguments)]
-    fn lanes(&self, a: &mut [Self::A], b: &mut [Self::B], acc: &mut Tally, start: usize, g0: usize, lanes: Range<usize>, f: &[Lane; 3], x: [&Lane; 3], v: [&Lane; 3], w: &Lane);
+    fn lanes<I: Isa>(&self, isa: I, a: &mut [Self::A], b: &mut [Self::B], acc: &mut Tally, start: usize, g0: usize, lanes: Range<usize>, f: &[Lane; 3], x: [&Lane; 3], v: [&Lane; 3], w: &Lane);
     /// One vertex.
     #[allow(clippy::too_many_arguments)]
     fn one(&self, a: &mut [Self::A], b: &mut [Self::B], acc: &mut Tally, start: usize, i: usize, f: Vec3, x: Vec3, v: Vec3);
@@ -29,7 +30,7 @@ impl Store for ForceStore {
     type A = Vec3;
     type B = ();
     #[inline(always)]
-    fn lanes(&self, a: &mut [Vec3], _: &mut [()], _: &mut Tally, start: usize, g0: usize, lanes: Range<usize>, f: &[Lane; 3], _: [&Lane; 3], _: [&Lane; 3], _: &Lane) {
+    fn lanes<I: Isa>(&self, _: I, a: &mut [Vec3], _: &mut [()], _: &mut Tally, start: usize, g0: usize, lanes: Range<usize>, f: &[Lane; 3], _: [&Lane; 3], _: [&Lane; 3], _: &Lane) {
         for l in lanes {
             a[g0 + l - start] = Vec3::new(f[0][l], f[1][l], f[2][l]);
         }
@@ -54,7 +55,7 @@ impl Store for SymplecticStore<'_> {
     type A = Vec3;
     type B = Vec3;
     #[inline(always)]
-    fn lanes(&self, xo: &mut [Vec3], vo: &mut [Vec3], acc: &mut Tally, start: usize, g0: usize, lanes: Range<usize>, f: &[Lane; 3], x: [&Lane; 3], v: [&Lane; 3], w: &Lane) {
+    fn lanes<I: Isa>(&self, isa: I, xo: &mut [Vec3], vo: &mut [Vec3], acc: &mut Tally, start: usize, g0: usize, lanes: Range<usize>, f: &[Lane; 3], x: [&Lane; 3], v: [&Lane; 3], w: &Lane) {
         let dt = self.dt;
         let (mut xn, mut vn) = ([[0.0f32; LANES]; 3], [[0.0f32; LANES]; 3]);
         // Lanes outermost, so the compiler vectorises across them.
@@ -68,17 +69,17 @@ impl Store for SymplecticStore<'_> {
         // Free vertices of the block that may touch a collider.
         let mut todo = 0;
         if let Some(contacts) = self.contacts {
-            let free = crate::simd::mask_nonzero(w);
+            let free = isa.mask_nonzero(w);
             let in_range = ((1u32 << lanes.end) - 1) & !((1u32 << lanes.start) - 1);
-            let candidates = contacts.candidates([&xn[0], &xn[1], &xn[2]]) & free & in_range;
+            let candidates = contacts.candidates(isa, [&xn[0], &xn[1], &xn[2]]) & free & in_range;
             // All at once where it can; the lanes it hands back go one by one below.
             todo = contacts.resolve_block(candidates, x, &mut xn, &mut vn, &mut acc.contacts);
         }
         if lanes == (0..LANES) {
             // The usual case, a whole block: interleaved stores of 16 vertices.
             let k0 = k0 as usize;
-            interleave(&xn, &mut xo[k0..k0 + LANES]);
-            interleave(&vn, &mut vo[k0..k0 + LANES]);
+            interleave(isa, &xn, &mut xo[k0..k0 + LANES]);
+            interleave(isa, &vn, &mut vo[k0..k0 + LANES]);
         } else {
             for l in lanes.clone() {
                 let k = (k0 + l as isize) as usize;
@@ -120,8 +121,8 @@ impl Store for SymplecticStore<'_> {
 
 /// Writes lanes of x, y, z components as 16 consecutive vectors.
 #[inline(always)]
-fn interleave(lanes: &[Lane; 3], out: &mut [Vec3]) {
+fn interleave(isa: impl Isa, lanes: &[Lane; 3], out: &mut [Vec3]) {
     let flat: &mut [f32] = bytemuck::cast_slice_mut(out);
     let flat = flat.first_chunk_mut::<{ 3 * LANES }>().expect("16 vectors are 48 floats");
-    crate::simd::interleave3(&lanes[0], &lanes[1], &lanes[2], flat);
+    isa.interleave3(&lanes[0], &lanes[1], &lanes[2], flat);
 }

@@ -130,7 +130,7 @@ crate::simd::multiversion! {
 }
 
 #[inline(always)]
-fn any_overstretched_rows_body(st: &GridStencil, x: &[Vec3], limit2: f32) -> bool {
+fn any_overstretched_rows_body(_: impl crate::simd::Isa, st: &GridStencil, x: &[Vec3], limit2: f32) -> bool {
     let (nx, base) = (st.nx as usize, st.base as usize);
     let cloth = &x[base..base + nx * st.ny as usize];
     let mut over = false;
