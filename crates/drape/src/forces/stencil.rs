@@ -196,10 +196,14 @@ fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, above: usize, state: 
     over
 }
 
-/// The blocks of `w` floats from buffer index `at` of each of the six state arrays.
+/// The blocks of `w` floats from buffer index `at` of each of the six state
+/// arrays. Written out, not `array::from_fn`, which the compiler left as a
+/// call, made at every row and offset (3 % of a scene-1 step with the
+/// parameters' one, and the call cleared the vector registers).
 #[inline(always)]
 fn blocks6(s: &[Aligned; 6], at: usize, w: usize) -> [&[Lane]; 6] {
-    std::array::from_fn(|q| s[q][at..at + w].as_chunks::<LANES>().0)
+    let b = |q: usize| s[q][at..at + w].as_chunks::<LANES>().0;
+    [b(0), b(1), b(2), b(3), b(4), b(5)]
 }
 
 /// Forces of the springs of block `b` from `i` to `j` (position x, y, z and

@@ -95,8 +95,9 @@ impl GridStencil {
     /// Rest lengths, stiffnesses and dampings of the springs from row `r`
     /// along forward offset `o`: `width` values each.
     #[inline(always)]
+    /// (Written out, not `array::from_fn`: see the stencil's `blocks6`.)
     pub(crate) fn params(&self, r: usize, o: usize) -> [&[f32]; 3] {
-        std::array::from_fn(|p| self.param(r, o, p))
+        [self.param(r, o, 0), self.param(r, o, 1), self.param(r, o, 2)]
     }
 
     /// Parameter `p` (see [`Self::param_index`]) of the springs from row `r` along offset `o`.
