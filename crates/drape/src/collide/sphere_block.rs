@@ -96,20 +96,25 @@ fn resolve_body(isa: impl crate::simd::Isa, sphere: &SphereBlock, todo: u32, pas
     };
     let (hit, again, odd) = (isa.mask_nonzero(&o.hit) & todo, isa.mask_nonzero(&o.again), isa.mask_nonzero(&o.odd) & todo);
     let handed_back = odd | if passes > 1 { hit & again } else { 0 };
-    let mut done = hit & !handed_back;
+    let done = hit & !handed_back;
     stats.contacts += done.count_ones();
     if passes == 1 {
         stats.still_inside += (done & again).count_ones();
     }
-    while done != 0 {
-        let l = done.trailing_zeros() as usize;
-        done &= done - 1;
-        stats.max_penetration = stats.max_penetration.max(o.depth[l]);
+    // A select in every lane, not a loop over the set bits: its trip count
+    // changed from block to block and its branches missed (a fifth of this
+    // function's time). The depths of the lanes taken are positive, so their
+    // largest is the same in any order.
+    let mut deepest = stats.max_penetration;
+    for l in 0..LANES {
+        let take = done & (1 << l) != 0;
         for k in 0..3 {
-            x[k][l] = o.x[k][l];
-            v[k][l] = o.v[k][l];
+            x[k][l] = if take { o.x[k][l] } else { x[k][l] };
+            v[k][l] = if take { o.v[k][l] } else { v[k][l] };
         }
+        deepest = deepest.max(if take { o.depth[l] } else { 0.0 });
     }
+    stats.max_penetration = deepest;
     handed_back
 }
 
