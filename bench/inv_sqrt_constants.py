@@ -96,7 +96,7 @@ def main():
     y = guess(0x5F375A86)
     for _ in range(3):
         y = step(y, x, 1.5, 0.5)
-    print(f"three plain Newton steps from R 0x5f375a86: {worst(y, truth):.3e}")
+    print(f"three Newton steps (a = 3/2, b = 1/2, fused as above) from R 0x5f375a86: {worst(y, truth):.3e}")
 
 
 if __name__ == "__main__":

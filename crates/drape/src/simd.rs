@@ -6,17 +6,20 @@
 //! at run time, so the kernel uses 16 or 8 lanes per instruction where it
 //! can. The kernels use only IEEE add, sub, mul, div, sqrt and fused
 //! multiply–add, the last only where written (`f32::mul_add`, never
-//! contracted by the compiler), so every copy gives the same bits: where the
-//! processor lacks FMA, `mul_add` is the C library's correctly rounded
-//! `fmaf`, slower but bit for bit the same.
+//! contracted by the compiler), so every copy gives the same bits: in code
+//! compiled without FMA (the plain copy, used where the processor lacks
+//! AVX2 and FMA, and code outside the kernels) `mul_add` is a call of the
+//! runtime's correctly rounded `fmaf`, bit for bit the same but a call per
+//! operation, so the plain copy of the spring kernel runs several times
+//! slower than the vectorised ones.
 //!
 //! The few steps the compiler does not vectorise well by itself (the
 //! AoS ↔ SoA copies and the lane masks) are the methods of an [`Isa`]: each
 //! copy of a kernel gets its own as a value, [`Avx512`] in the AVX-512 copy
 //! and [`Plain`] (lane by lane) in the others, so the choice is made once
 //! per kernel call and the AVX-512 versions inline into the kernel. Asked
-//! of the processor at every block instead, the choice cost 5 % of a
-//! scene-1 step (BENCHMARKS.md).
+//! of the processor at every block instead, the choice (and the bounding-ball
+//! test's call) cost 2–3 % of a scene-1 step (BENCHMARKS.md).
 
 /// `multiversion!(fn name<G: Bound>(args) -> R => body)` defines `name`,
 /// which calls the `#[inline(always)]` function `body(isa, args)` through a
@@ -37,11 +40,12 @@ macro_rules! multiversion {
                 fn mid $(<$($g: $b),*>)? ($($arg: $ty),*) $(-> $ret)? {
                     $body(crate::simd::Plain, $($arg),*)
                 }
-                if std::arch::is_x86_feature_detected!("avx512f") {
+                let narrowest = crate::simd::forced();
+                if narrowest == 0 && std::arch::is_x86_feature_detected!("avx512f") {
                     // SAFETY: the processor supports AVX-512F, checked just above.
                     return unsafe { wide($($arg),*) };
                 }
-                if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+                if narrowest <= 1 && std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
                     // SAFETY: the processor supports AVX2 and FMA, checked just above.
                     return unsafe { mid($($arg),*) };
                 }
@@ -52,6 +56,25 @@ macro_rules! multiversion {
 }
 
 pub(crate) use multiversion;
+
+/// In the library's own tests, the widest copy the kernels may run (0 the
+/// widest the processor has, 1 at most the AVX2 one, 2 the plain one), so
+/// one test can check that all copies give the same bits; always 0 otherwise.
+#[cfg(test)]
+pub(crate) static FORCE: std::sync::atomic::AtomicU8 = std::sync::atomic::AtomicU8::new(0);
+
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) fn forced() -> u8 {
+    #[cfg(test)]
+    {
+        FORCE.load(std::sync::atomic::Ordering::Relaxed)
+    }
+    #[cfg(not(test))]
+    {
+        0
+    }
+}
 
 /// The vector steps a kernel copy may use. Every implementation gives the
 /// same values; they differ only in the instructions.
@@ -74,11 +97,14 @@ pub(crate) trait Isa: Copy {
 pub(crate) struct Plain;
 
 /// AVX-512F shuffles and mask comparisons. A value exists only where the
-/// processor has AVX-512F ([`Avx512::detect`], or the promise of
-/// [`Avx512::new_unchecked`]), which is what makes its methods sound.
+/// processor has AVX-512F (the promise of [`Avx512::new_unchecked`], or in
+/// the tests a detection), which is what makes its methods sound. Off
+/// x86-64 the type has no values at all.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Avx512(());
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))] // never made there, by design
+pub(crate) struct Avx512(#[cfg(target_arch = "x86_64")] (), #[cfg(not(target_arch = "x86_64"))] std::convert::Infallible);
 
+#[cfg(target_arch = "x86_64")]
 impl Avx512 {
     /// # Safety
     /// The processor must support AVX-512F.
@@ -163,21 +189,28 @@ impl Isa for Avx512 {
     }
 }
 
-/// Off x86-64 no `Avx512` is ever made ([`Avx512::new_unchecked`]'s
-/// contract); the methods are the plain ones.
+/// Off x86-64 an `Avx512` cannot exist: its methods are never called.
+#[cfg(not(target_arch = "x86_64"))]
+impl Avx512 {
+    #[cfg(test)]
+    pub(crate) fn detect() -> Option<Avx512> {
+        None
+    }
+}
+
 #[cfg(not(target_arch = "x86_64"))]
 impl Isa for Avx512 {
-    fn deinterleave3(self, src: &[f32], x: &mut [f32], y: &mut [f32], z: &mut [f32]) {
-        Plain.deinterleave3(src, x, y, z)
+    fn deinterleave3(self, _: &[f32], _: &mut [f32], _: &mut [f32], _: &mut [f32]) {
+        match self.0 {}
     }
-    fn interleave3(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], out: &mut [f32; 48]) {
-        Plain.interleave3(x, y, z, out)
+    fn interleave3(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: &mut [f32; 48]) {
+        match self.0 {}
     }
-    fn mask_nonzero(self, a: &[f32; 16]) -> u32 {
-        Plain.mask_nonzero(a)
+    fn mask_nonzero(self, _: &[f32; 16]) -> u32 {
+        match self.0 {}
     }
-    fn mask_within(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], centre: [f32; 3], bound2: f32) -> u32 {
-        Plain.mask_within(x, y, z, centre, bound2)
+    fn mask_within(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: [f32; 3], _: f32) -> u32 {
+        match self.0 {}
     }
 }
 
@@ -237,7 +270,7 @@ mod avx512 {
         unsafe { _mm512_loadu_si512(i.as_ptr().cast()) }
     }
 
-    /// Whole blocks of 16 of [`super::deinterleave3`]; returns how many vertices it did.
+    /// Whole blocks of 16 of [`super::Isa::deinterleave3`]; returns how many vertices it did.
     #[inline]
     #[target_feature(enable = "avx512f")]
     pub(super) fn deinterleave3(src: &[f32], x: &mut [f32], y: &mut [f32], z: &mut [f32]) -> usize {
@@ -256,7 +289,7 @@ mod avx512 {
         16 * blocks
     }
 
-    /// [`super::mask_within`].
+    /// [`super::Isa::mask_within`].
     #[inline]
     #[target_feature(enable = "avx512f")]
     pub(super) fn mask_within(x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], centre: [f32; 3], bound2: f32) -> u32 {
@@ -269,7 +302,7 @@ mod avx512 {
         _mm512_cmp_ps_mask::<_CMP_LE_OQ>(d2, _mm512_set1_ps(bound2)) as u32
     }
 
-    /// [`super::mask_nonzero`].
+    /// [`super::Isa::mask_nonzero`].
     #[inline]
     #[target_feature(enable = "avx512f")]
     pub(super) fn mask_nonzero(a: &[f32; 16]) -> u32 {
@@ -278,7 +311,7 @@ mod avx512 {
         _mm512_cmp_ps_mask::<_CMP_NEQ_UQ>(v, _mm512_setzero_ps()) as u32
     }
 
-    /// [`super::interleave3`].
+    /// [`super::Isa::interleave3`].
     #[inline]
     #[target_feature(enable = "avx512f")]
     pub(super) fn interleave3(x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], out: &mut [f32; 48]) {
@@ -355,6 +388,55 @@ mod tests {
         interleave_round_trip(Plain);
         if let Some(w) = Avx512::detect() {
             interleave_round_trip(w);
+        }
+    }
+
+    /// The kernels' three copies (AVX-512, AVX2 with FMA, plain with `fmaf`
+    /// calls) give the same bits end to end: a grid cloth (the stencil, the
+    /// block sphere response, the stretch checks) and the same cloth as a
+    /// mesh (the per-vertex gather), draped over a sphere with friction.
+    #[test]
+    fn every_copy_of_the_kernels_gives_the_same_bits() {
+        use crate::collide::{Collider, Pose, Response, Shape};
+        use crate::{ClothSpec, GridSpec, ModelBuilder, PinSelector, PinSpec, Solver, SolverSettings, State};
+        use glam::Vec3;
+        struct Reset;
+        impl Drop for Reset {
+            fn drop(&mut self) {
+                super::FORCE.store(0, std::sync::atomic::Ordering::Relaxed);
+            }
+        }
+        let _reset = Reset;
+        let n = 37u32; // 37 columns: two whole blocks and a part-filled one.
+        let grid = GridSpec::new(1.0, 1.0, n, n);
+        let as_mesh = {
+            let m = ModelBuilder::new().cloth(ClothSpec::grid(grid)).build().unwrap();
+            ClothSpec::mesh(m.rest_positions.clone(), m.triangles.clone())
+        };
+        let pins = || vec![PinSpec::fixed(PinSelector::GridCoords(vec![[0, 0], [n - 1, 0]]))];
+        let run = |cloth: ClothSpec| {
+            let ball = Collider::fixed("ball", Shape::Sphere { radius: 0.3 }, Pose::at(Vec3::new(0.0, -0.4, 0.2)), Response::Friction(0.3), "c").unwrap();
+            let model = ModelBuilder::new().cloth(cloth).collider(ball).build().unwrap();
+            let mut state = State::new(&model);
+            let mut solver = Solver::new(&model, SolverSettings::default());
+            let mut contacts = 0;
+            for _ in 0..1200 {
+                contacts += solver.step(&model, &mut state, 1.0 / 4000.0).unwrap().contacts.contacts;
+            }
+            assert!(contacts > 0, "the cloth never reached the sphere");
+            state.positions.iter().chain(&state.velocities).flat_map(|v| v.to_array().map(f32::to_bits)).collect::<Vec<_>>()
+        };
+        let grid_pinned = ClothSpec::grid(grid).with_pins(pins());
+        let mesh_pinned = as_mesh.with_pins(vec![PinSpec::fixed(PinSelector::Vertices(vec![0, n - 1]))]);
+        let mut bits = Vec::new();
+        for narrowest in [2u8, 1, 0] {
+            super::FORCE.store(narrowest, std::sync::atomic::Ordering::Relaxed);
+            bits.push((narrowest, run(grid_pinned.clone()), run(mesh_pinned.clone())));
+        }
+        let (_, grid0, mesh0) = &bits[2];
+        for (narrowest, g, m) in &bits[..2] {
+            assert!(g == grid0, "grid cloth: copy {narrowest} differs from the widest");
+            assert!(m == mesh0, "mesh cloth: copy {narrowest} differs from the widest");
         }
     }
 }

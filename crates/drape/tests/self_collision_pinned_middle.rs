@@ -118,7 +118,7 @@ fn draping_over_a_sphere_still_works_with_marbles() {
 /// first read as "0.6·h marbles are too thin for a stretched drape". The
 /// cloth now stays on the sphere (friction), and while it drapes no size
 /// crosses itself with the default marbles, checked every 100 steps; each
-/// size's cloth is asserted to be on the sphere at the end.
+/// size's middle vertex is asserted to lie on the sphere at the end.
 #[test]
 fn a_frictionless_drape_slid_off_the_sphere_and_the_test_checked_a_falling_cloth() {
     for n in [21, 23, 25, 27, 28] {
@@ -131,8 +131,10 @@ fn a_frictionless_drape_slid_off_the_sphere_and_the_test_checked_a_falling_cloth
                 assert_eq!(crossings, 0, "{n} x {n}, step {step}: {crossings} crossing triangle pairs");
             }
         });
-        let lowest = end.positions.iter().map(|p| p.y).fold(f32::INFINITY, f32::min);
-        assert!(lowest > BALL.y - 1.0, "{n} x {n}: the cloth fell off the sphere (lowest vertex at y = {lowest} m)");
+        // Still draped: the middle vertex lies on the ball (not hovering below it, as the falling cloths did).
+        let middle = end.positions[(n / 2 * n + n / 2) as usize];
+        let gap = (middle - BALL).length() - 0.3;
+        assert!((-1e-5..0.01).contains(&gap), "{n} x {n}: the middle vertex is {gap} m from the sphere: the cloth left it");
     }
 }
 

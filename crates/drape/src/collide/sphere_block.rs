@@ -103,8 +103,7 @@ fn resolve_body(isa: impl crate::simd::Isa, sphere: &SphereBlock, todo: u32, pas
     }
     // A select in every lane, not a loop over the set bits: its trip count
     // changed from block to block and its branches missed (a fifth of this
-    // function's time). The depths of the lanes taken are positive, so their
-    // largest is the same in any order.
+    // function's time).
     let mut deepest = stats.max_penetration;
     for l in 0..LANES {
         let take = done & (1 << l) != 0;
@@ -112,7 +111,7 @@ fn resolve_body(isa: impl crate::simd::Isa, sphere: &SphereBlock, todo: u32, pas
             x[k][l] = if take { o.x[k][l] } else { x[k][l] };
             v[k][l] = if take { o.v[k][l] } else { v[k][l] };
         }
-        deepest = deepest.max(if take { o.depth[l] } else { 0.0 });
+        deepest = if take { deepest.max(o.depth[l]) } else { deepest };
     }
     stats.max_penetration = deepest;
     handed_back

@@ -10,8 +10,11 @@
 //! a sixth fewer vector operations in the spring loops and 3–5 % of a
 //! scene-1 step (BENCHMARKS.md). Being one IEEE operation, `mul_add` gives
 //! the same bits at every vector width and on every processor: one
-//! instruction in the kernels' AVX-512 and AVX2 copies (`crate::simd`), the
-//! C library's correctly rounded `fmaf` where the processor has no FMA.
+//! instruction in the kernels' AVX-512 and AVX2 copies (`crate::simd`), a
+//! call of the runtime's correctly rounded `fmaf` in code compiled without
+//! FMA (the kernels' plain copy, for processors without AVX2 and FMA, where
+//! the spring loop is then several times slower; and one-off code such as
+//! the rest lengths at build time).
 
 /// 1/√x for x > 0, and 0 for x ≤ 0 (a spring of zero length has no direction).
 /// A guess from the exponent bits, then two Newton-like steps
@@ -20,8 +23,9 @@
 /// `bench/inv_sqrt_constants.py` over every float in [1, 4): 4.57e-7
 /// over the whole normal range (four units in the
 /// last place; f32's own 1/√x rounds to 9e-8), checked in the tests. Three
-/// plain Newton steps (y·(3/2 − x/2·y²)) reached 1.5e-7, for three more
-/// operations in every spring: 5 % of a scene-1 step (BENCHMARKS.md). Rest
+/// plain Newton steps (y·(3/2 − x/2·y²)) reach 1.3e-7 for two more
+/// operations in every spring (before the steps were fused, three more:
+/// 5 % of a scene-1 step, BENCHMARKS.md). Rest
 /// lengths are measured with the same function, so this error never shows
 /// as a force at the rest shape; elsewhere it is far below what f32
 /// positions resolve.
@@ -116,6 +120,12 @@ mod tests {
             force(d, dv, p[0], p[1], p[2])
         }
         if !std::arch::is_x86_feature_detected!("fma") {
+            return;
+        }
+        // Built for a processor with FMA (`-C target-cpu=native`), `force`
+        // is the instruction in both calls and the comparison proves nothing.
+        if cfg!(target_feature = "fma") {
+            eprintln!("built with target-feature fma: nothing to compare fma with");
             return;
         }
         let mut seed = 0x2545_f491_4f6c_dd1du64;

@@ -8,7 +8,11 @@ use glam::Vec3;
 /// its gather row ([`spring_law::force`], n pointing from i to j), and the
 /// largest squared ratio length / rest length of those springs (NaN-safe:
 /// infinite when a length is not finite).
-#[inline]
+///
+/// Always inlined, so each copy of the kernel compiles it with its own
+/// instructions (left out of line, it was compiled once without FMA, and its
+/// fused multiply–adds were calls).
+#[inline(always)]
 pub fn gather(g: &SpringGather, x: &[Vec3], v: &[Vec3], i: usize) -> (Vec3, f32) {
     let (xi, vi) = (x[i], v[i]);
     let mut f = Vec3::ZERO;

@@ -17,11 +17,14 @@
 //! straddles two lines.
 //!
 //! The arithmetic is [`super::spring_law`], in the order of
-//! [`super::springs::gather`], with no fused multiply–add: a spring's force
-//! seen from its other end is the exact negation (IEEE subtraction and
-//! multiplication are sign-symmetric), a missing spring (k = c = 0, across
-//! the border, or a padding lane) contributes an exact zero, and lane-wise
-//! IEEE operations give the same bits at every vector width. So the stencil
+//! [`super::springs::gather`], its fused multiply–adds only where the law
+//! writes `mul_add`: a spring's force seen from its other end is the exact
+//! negation (IEEE subtraction and multiplication are sign-symmetric, and so
+//! is the fused multiply–add: fma(−a, −b, c) = fma(a, b, c) and
+//! fma(−a, b, −c) = −fma(a, b, c) under round-to-nearest), a missing spring
+//! (k = c = 0, across the border, or a padding lane) contributes an exact
+//! zero, and lane-wise IEEE operations give the same bits at every vector
+//! width. So the stencil
 //! gives exactly the gather's bits, whatever the processor or the banding:
 //! the gather is its oracle in the tests.
 

@@ -94,8 +94,8 @@ impl GridStencil {
 
     /// Rest lengths, stiffnesses and dampings of the springs from row `r`
     /// along forward offset `o`: `width` values each.
+    // Written out, not `array::from_fn`: see the stencil's `blocks6`.
     #[inline(always)]
-    /// (Written out, not `array::from_fn`: see the stencil's `blocks6`.)
     pub(crate) fn params(&self, r: usize, o: usize) -> [&[f32]; 3] {
         [self.param(r, o, 0), self.param(r, o, 1), self.param(r, o, 2)]
     }

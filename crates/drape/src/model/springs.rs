@@ -63,11 +63,7 @@ impl Springs {
         let mut found = vec![None; range.len().div_ceil(CHUNK)];
         crate::parallel::for_each_chunk(&mut found, 1, |k, out| {
             let first = range.start + k * CHUNK;
-            out[0] = (first..(first + CHUNK).min(range.end)).find(|&s| {
-                // The length as the force law (and the fused step's check) measures it.
-                let d = positions[self.b[s] as usize] - positions[self.a[s] as usize];
-                crate::forces::spring_law::too_long(crate::forces::spring_law::length_squared(d.to_array()), self.rest[s], limit2)
-            });
+            out[0] = first_too_long(self, positions, first..(first + CHUNK).min(range.end), limit2);
         });
         found.into_iter().flatten().next()
     }
@@ -132,6 +128,22 @@ impl SpringGather {
     pub fn connected(&self, a: u32, b: u32) -> bool {
         self.other[self.range(a as usize)].binary_search(&b).is_ok()
     }
+}
+
+crate::simd::multiversion! {
+    /// The first spring of `range` longer than √`limit2` times its rest
+    /// length, its length measured as the force law (and the fused step's
+    /// check) measures it. A kernel of its own, so the law's fused
+    /// multiply–adds are instructions, not calls, where the processor has them.
+    fn first_too_long(springs: &Springs, positions: &[Vec3], range: std::ops::Range<usize>, limit2: f32) -> Option<usize> => first_too_long_body
+}
+
+#[inline(always)]
+fn first_too_long_body(_: impl crate::simd::Isa, springs: &Springs, positions: &[Vec3], mut range: std::ops::Range<usize>, limit2: f32) -> Option<usize> {
+    range.find(|&s| {
+        let d = positions[springs.b[s] as usize] - positions[springs.a[s] as usize];
+        crate::forces::spring_law::too_long(crate::forces::spring_law::length_squared(d.to_array()), springs.rest[s], limit2)
+    })
 }
 
 #[cfg(test)]

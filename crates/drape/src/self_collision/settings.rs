@@ -134,8 +134,9 @@ pub enum VelocityResponse {
     /// step and the cloth hangs in mid-air. Cloths of 21² to 28² vertices
     /// that slid off a frictionless sphere and crumpled in free fall ended
     /// hovering at 7 of 9 sizes; with `Bounce { restitution: 0.0 }` all kept
-    /// falling (it costs time: scene 2 at 128² ran about 0.7× as fast in
-    /// one run each, its contacts lasting longer). For cloth in flight use `Bounce`.
+    /// falling (it costs time: scene 2 at 128² ran 0.46× as fast over its
+    /// first 6000 substeps, 6 alternating runs, and 0.71× over the full
+    /// 1.5 s, one run each; its contacts last longer). For cloth in flight use `Bounce`.
     #[default]
     Zero,
     /// For each colliding pair, the relative velocity along the line between
