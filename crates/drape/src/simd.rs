@@ -330,40 +330,38 @@ mod avx512 {
 mod tests {
     use super::{Avx512, Isa, Plain};
 
-    /// Runs `check` with the plain steps and, where the processor has them, the AVX-512 ones.
-    fn each_isa(check: impl Fn(&dyn Fn(&[f32; 16]) -> u32, &str, &dyn Fn(&[f32; 16], &[f32; 16], &[f32; 16], [f32; 3], f32) -> u32)) {
-        check(&|a| Plain.mask_nonzero(a), "plain", &|x, y, z, c, b| Plain.mask_within(x, y, z, c, b));
-        if let Some(w) = Avx512::detect() {
-            check(&|a| w.mask_nonzero(a), "avx512", &|x, y, z, c, b| w.mask_within(x, y, z, c, b));
-        }
-    }
-
-    #[test]
-    fn masks_agree_with_the_lane_by_lane_comparisons() {
+    fn masks_agree_with_lane_by_lane_comparisons(isa: impl Isa) {
+        let name = std::any::type_name_of_val(&isa);
         let mut a = [0.0f32; 16];
         for (l, x) in a.iter_mut().enumerate() {
             *x = l as f32 - 6.0;
         }
         (a[3], a[9], a[12]) = (f32::NAN, -0.0, f32::INFINITY);
         let want = (0..16).fold(0u32, |m, l| m | (((a[l] != 0.0) as u32) << l));
+        assert_eq!(isa.mask_nonzero(&a), want, "{name}");
         // Points around a centre, one on the sphere of radius 2 exactly, and NaN lanes.
         let (mut x, mut y, mut z) = ([0.0f32; 16], [0.0f32; 16], [0.0f32; 16]);
         for l in 0..16 {
             (x[l], y[l], z[l]) = (1.0 + 0.3 * l as f32, -2.0 + 0.1 * l as f32, 0.5 * (l % 3) as f32);
         }
         (x[4], y[4], z[4], x[7], z[11]) = (3.0, 0.0, 0.0, f32::NAN, f32::INFINITY);
-        each_isa(|nonzero, name, within| {
-            assert_eq!(nonzero(&a), want, "{name}");
-            for bound2 in [0.0, 4.0, 5.3, 30.0, f32::NAN] {
-                let want = (0..16).fold(0u32, |m, l| {
-                    let d2 = (x[l] - 1.0).powi(2) + y[l].powi(2) + z[l].powi(2);
-                    m | (((d2 <= bound2) as u32) << l)
-                });
-                let got = within(&x, &y, &z, [1.0, 0.0, 0.0], bound2);
-                assert_eq!(got, want, "{name}, bound² {bound2}: {got:016b} against {want:016b}");
-            }
-            assert_ne!(within(&x, &y, &z, [1.0, 0.0, 0.0], 4.0) & (1 << 4), 0, "{name}: a point exactly on the bound is within");
-        });
+        for bound2 in [0.0, 4.0, 5.3, 30.0, f32::NAN] {
+            let want = (0..16).fold(0u32, |m, l| {
+                let d2 = (x[l] - 1.0).powi(2) + y[l].powi(2) + z[l].powi(2);
+                m | (((d2 <= bound2) as u32) << l)
+            });
+            let got = isa.mask_within(&x, &y, &z, [1.0, 0.0, 0.0], bound2);
+            assert_eq!(got, want, "{name}, bound² {bound2}: {got:016b} against {want:016b}");
+        }
+        assert_ne!(isa.mask_within(&x, &y, &z, [1.0, 0.0, 0.0], 4.0) & (1 << 4), 0, "{name}: a point exactly on the bound is within");
+    }
+
+    #[test]
+    fn masks_agree_with_the_lane_by_lane_comparisons() {
+        masks_agree_with_lane_by_lane_comparisons(Plain);
+        if let Some(w) = Avx512::detect() {
+            masks_agree_with_lane_by_lane_comparisons(w);
+        }
     }
 
     fn interleave_round_trip(isa: impl Isa) {
@@ -413,7 +411,6 @@ mod tests {
             let m = ModelBuilder::new().cloth(ClothSpec::grid(grid)).build().unwrap();
             ClothSpec::mesh(m.rest_positions.clone(), m.triangles.clone())
         };
-        let pins = || vec![PinSpec::fixed(PinSelector::GridCoords(vec![[0, 0], [n - 1, 0]]))];
         let run = |cloth: ClothSpec| {
             let ball = Collider::fixed("ball", Shape::Sphere { radius: 0.3 }, Pose::at(Vec3::new(0.0, -0.4, 0.2)), Response::Friction(0.3), "c").unwrap();
             let model = ModelBuilder::new().cloth(cloth).collider(ball).build().unwrap();
@@ -426,7 +423,7 @@ mod tests {
             assert!(contacts > 0, "the cloth never reached the sphere");
             state.positions.iter().chain(&state.velocities).flat_map(|v| v.to_array().map(f32::to_bits)).collect::<Vec<_>>()
         };
-        let grid_pinned = ClothSpec::grid(grid).with_pins(pins());
+        let grid_pinned = ClothSpec::grid(grid).with_pins(vec![PinSpec::fixed(PinSelector::GridCoords(vec![[0, 0], [n - 1, 0]]))]);
         let mesh_pinned = as_mesh.with_pins(vec![PinSpec::fixed(PinSelector::Vertices(vec![0, n - 1]))]);
         let mut bits = Vec::new();
         for narrowest in [2u8, 1, 0] {
