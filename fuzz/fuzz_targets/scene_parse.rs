@@ -22,10 +22,10 @@ fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
     match parse_scene("fuzz", "fuzz.toml", text, &FILES) {
         Ok(scene) => {
-            assert!(scene.model.rest_positions.iter().all(|p| p.is_finite()));
+            assert!(scene.model.rest_positions().iter().all(|p| p.is_finite()));
             let dt = scene.timing.dt();
             assert!(dt.is_finite() && dt > 0.0, "dt {dt}");
-            assert!(scene.model.mass.iter().all(|m| m.is_finite() && *m > 0.0), "masses");
+            assert!(scene.model.mass().iter().all(|m| m.is_finite() && *m > 0.0), "masses");
             for w in &scene.warnings {
                 assert!(!w.contains('\n'), "one-line warning: {w:?}");
             }

@@ -167,7 +167,7 @@ fn build(input: &Input) -> Option<(Model, SolverSettings, f32)> {
         b = b.self_collision(Some(marbles(m, &wild)));
     }
     let model = b.build().ok()?;
-    let integrator = [Integrator::ExplicitEuler, Integrator::SymplecticEuler, Integrator::PositionVerlet, Integrator::Rk4][input.integrator as usize % 4];
+    let integrator = [Integrator::EXPLICIT_EULER, Integrator::SYMPLECTIC_EULER, Integrator::POSITION_VERLET, Integrator::RK4][input.integrator as usize % 4];
     let settings = SolverSettings { integrator, max_stretch: wild(15, 1.5 + input.max_stretch as f32 / 10.0), collision_passes: 1 + input.passes as u32 % 4 };
     Some((model, settings, wild(16, log(input.dt, 1e-6, 0.1))))
 }
@@ -176,10 +176,10 @@ fn check(model: &Model, state: &State) {
     for (i, (x, v)) in state.positions.iter().zip(&state.velocities).enumerate() {
         assert!(x.is_finite() && v.is_finite(), "vertex {i} not finite after an accepted step: {x} {v}");
     }
-    for g in &model.pins {
+    for g in model.pins() {
         let pose = g.pose(state.time);
         for &p in &g.vertices {
-            assert_eq!(state.positions[p as usize], g.target(model.rest_positions[p as usize], pose), "pinned vertex {p}");
+            assert_eq!(state.positions[p as usize], g.target(model.rest_positions()[p as usize], pose), "pinned vertex {p}");
         }
     }
 }
@@ -192,7 +192,7 @@ fuzz_target!(|input: Input| {
     }
     let mut solver = Solver::new(&model, settings);
     for s in 0..1 + input.steps as u32 % 24 {
-        let result = if s % 5 == 4 { solver.frame(&model, &mut state, dt * 3.0, 3) } else { solver.step(&model, &mut state, dt) };
+        let result = if s % 5 == 4 { solver.frame(&model, &mut state, &Control::NONE, Clock::new(dt * 3.0, 3)) } else { solver.step(&model, &mut state, &Control::NONE, dt) };
         match result {
             Ok(_) => check(&model, &state),
             Err(StepError::BlowUp { .. } | StepError::InvalidTimeStep(_)) => return,

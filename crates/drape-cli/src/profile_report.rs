@@ -1,6 +1,6 @@
 //! `drape run --profile`: where the time of the run went, phase by phase.
 
-use drape::profile::{Parts, Profile};
+use drape::{Parts, Profile};
 use std::time::Duration;
 
 /// Evaluations of each part timed apart, of which the median is printed.
@@ -17,7 +17,8 @@ pub struct RunProfile {
     /// The parts of a step measured apart on the final state.
     pub parts: Parts,
     pub vertices: usize,
-    pub fused: bool,
+    /// Worker threads the solver ran on.
+    pub threads: usize,
 }
 
 /// Prints the profile as a table on standard output.
@@ -25,8 +26,8 @@ pub fn print(p: &RunProfile) {
     let s = &p.steps;
     let steps = s.steps.max(1) as f64;
     let total = (s.total() + p.output + p.other).as_secs_f64().max(1e-12);
-    let fused = if p.fused { "forces + integration + object response (fused)" } else { "forces + integration" };
-    println!("profile of {} steps of {} vertices on {} thread(s):", s.steps, p.vertices, drape::parallel::threads());
+    let fused = if s.fused_contacts { "forces + integration + object response (fused)" } else { "forces + integration" };
+    println!("profile of {} steps of {} vertices on {} thread(s):", s.steps, p.vertices, p.threads);
     println!("  {:<48} {:>9} {:>7} {:>11}", "phase", "total s", "share", "µs/step");
     let rows = [
         ("setup (pin targets, collider poses)", s.setup),

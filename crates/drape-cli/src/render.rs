@@ -108,7 +108,7 @@ pub fn record(scene: &Scene, quiet: bool) -> anyhow::Result<Vec<Frame>> {
     rec.push(&state);
     let progress = Progress::new(t.frames as u64, quiet);
     for frame in 1..=t.frames as u64 {
-        if let Err(e) = solver.frame(model, &mut state, t.frame_dt(), t.substeps) {
+        if let Err(e) = solver.frame(model, &mut state, &drape::Control::NONE, t.clock()) {
             progress.finish();
             return Err(anyhow!("{}: frame {frame}: {e}", scene.name));
         }

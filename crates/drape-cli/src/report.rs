@@ -42,14 +42,14 @@ impl RunStats {
     pub fn new(model: &Model, state: &State, check_intersections: bool) -> RunStats {
         let mut s = RunStats {
             profile: None,
-            colliders: !model.colliders.is_empty(),
-            marbles: model.self_collision.is_some(),
+            colliders: !model.colliders().is_empty(),
+            marbles: model.self_collision().is_some(),
             intersections: check_intersections,
             max_strain: state.max_strain(model),
             ..RunStats::default()
         };
         if check_intersections {
-            s.last_intersections = drape::intersect::count_self_intersections(&state.positions, &model.triangles);
+            s.last_intersections = drape::intersect::count_self_intersections(&state.positions, &model.triangles());
             s.max_intersections = (s.last_intersections, 0);
         }
         s
@@ -106,7 +106,7 @@ impl RunStats {
             parts.push(format!("marble overlaps {} (moved {}, left {})", m.overlapping_pairs, m.moved, m.remaining_pairs));
         }
         if self.intersections {
-            let n = drape::intersect::count_self_intersections(&state.positions, &model.triangles);
+            let n = drape::intersect::count_self_intersections(&state.positions, &model.triangles());
             self.last_intersections = n;
             if n > self.max_intersections.0 {
                 self.max_intersections = (n, frame);
@@ -161,7 +161,7 @@ pub fn summary(scene: &Scene, format: Format, out: &OutputDir, t: &RunStats, wal
         frames,
         frames as f64 / timing.fps as f64,
         steps,
-        timing.dt() as f64 * 1e3,
+        timing.clock().step_dt() as f64 * 1e3,
         scene.solver.integrator.name()
     );
     println!("wall time {:.2} s, {:.0} steps/s", wall, steps as f64 / wall.max(1e-9));

@@ -106,16 +106,8 @@ pub fn resume(args: ResumeArgs) -> Result<(), Failure> {
 /// (or the checkpoint's kept frames, for GLB), at the times the solver gave
 /// them: the same sums of step lengths, so moving colliders are posed alike.
 fn earlier_frames(film: &mut crate::run_film::RunFilm, dir: &std::path::Path, scene: &drape_io::Scene, format: Format, ckpt: &Checkpoint) -> anyhow::Result<()> {
-    let t = scene.timing;
-    let dt = (t.frame_dt() / t.substeps.max(1) as f32) as f64;
     let n = scene.model.vertex_count();
-    let mut time = 0.0f64;
-    for k in 0..=ckpt.frame as usize {
-        if k > 0 {
-            for _ in 0..t.substeps.max(1) {
-                time += dt;
-            }
-        }
+    for (k, time) in scene.timing.clock().frame_times().take(ckpt.frame as usize + 1).enumerate() {
         let positions = match format {
             Format::Glb => ckpt.kept_frames[k].clone(),
             f => drape_io::export::read_frame_positions(dir, k, f, n).map_err(|e| anyhow!("--render needs every frame of the run: {e}"))?,

@@ -8,7 +8,7 @@ use crate::profile_report::RunProfile;
 use crate::report::RunStats;
 use std::time::Instant;
 use anyhow::anyhow;
-use drape::{Model, Solver, State};
+use drape::{Control, Model, Solver, State};
 use drape_io::checkpoint::{CHECKPOINT_FILE_NAME, CheckpointView, RunSettings, RunTotals, fingerprint};
 use drape_io::{Exporter, OutputDir, Scene};
 
@@ -80,7 +80,7 @@ impl Session<'_> {
             return Ok(Outcome::Interrupted { frame: at });
         }
         for frame in at + 1..=run.frames {
-            let report = solver.frame(model, &mut state, t.frame_dt(), t.substeps).map_err(|e| {
+            let report = solver.frame(model, &mut state, &Control::NONE, t.clock()).map_err(|e| {
                 progress.finish();
                 anyhow!(e)
             })?;
@@ -117,9 +117,8 @@ impl Session<'_> {
         if let Some(p) = solver.profile() {
             timing.steps = *p;
             timing.vertices = state.positions.len();
-            timing.fused = solver.settings().integrator == drape::Integrator::SymplecticEuler;
-            let dt = t.frame_dt() / t.substeps.max(1) as f32;
-            timing.parts = solver.time_parts(model, &state, dt, crate::profile_report::PARTS_REPS);
+            timing.threads = solver.threads();
+            timing.parts = solver.time_parts(model, &state, t.clock().step_dt(), crate::profile_report::PARTS_REPS);
             stats.profile = Some(timing);
         }
         Ok(Outcome::Finished(stats))

@@ -32,14 +32,14 @@ fn check_step(name: &str, model: &Model, state: &State, report: &StepReport) {
     for (i, (x, v)) in state.positions.iter().zip(&state.velocities).enumerate() {
         assert!(x.is_finite() && v.is_finite(), "{name}: vertex {i} at t = {}", state.time);
     }
-    for g in &model.pins {
+    for g in model.pins() {
         let pose = g.pose(state.time);
         for &v in &g.vertices {
-            let target = g.target(model.rest_positions[v as usize], pose);
+            let target = g.target(model.rest_positions()[v as usize], pose);
             assert_eq!(state.positions[v as usize], target, "{name}: pinned vertex {v} at t = {}", state.time);
         }
     }
-    for (c, collider) in model.colliders.iter().enumerate() {
+    for (c, collider) in model.colliders().iter().enumerate() {
         if collider.response() == Response::Stick {
             continue;
         }
@@ -48,7 +48,7 @@ fn check_step(name: &str, model: &Model, state: &State, report: &StepReport) {
             assert!(model.is_pinned(i) || depth <= DEPTH, "{name}: vertex {i} is {depth} m inside collider {c} at t = {}", state.time);
         }
     }
-    if let Some(MarbleResponse::BackUp { .. }) = model.self_collision.as_ref().map(|s| s.response) {
+    if let Some(MarbleResponse::BackUp { .. }) = model.self_collision().as_ref().map(|s| s.response) {
         assert_eq!(report.marbles.remaining_pairs, 0, "{name}: overlapping marbles left at t = {}", state.time);
     }
 }
@@ -64,7 +64,7 @@ fn run(scene: &Scene, frames: u32) -> (State, StepReport) {
     for _ in 0..frames {
         last = StepReport::default();
         for _ in 0..scene.timing.substeps {
-            let r = solver.step(model, &mut state, scene.timing.dt()).unwrap_or_else(|e| panic!("{}: {e}", scene.name));
+            let r = solver.step(model, &mut state, &drape::Control::NONE, scene.timing.clock().step_dt()).unwrap_or_else(|e| panic!("{}: {e}", scene.name));
             check_step(&scene.name, model, &state, &r);
             last.merge(&r);
         }
@@ -83,9 +83,9 @@ fn every_scene_runs_with_its_invariants() {
         assert!(!scene.description.is_empty(), "{}: a description for `drape scenes`", path.display());
         let frames = 6.min(scene.timing.frames);
         let (state, _) = run(&scene, frames);
-        let expected_time = frames as f64 * scene.timing.substeps as f64 * scene.timing.dt() as f64;
+        let expected_time = frames as f64 * scene.timing.substeps as f64 * scene.timing.clock().step_dt() as f64;
         assert!((state.time - expected_time).abs() < 1e-6 * expected_time.max(1.0), "{}: time {}", scene.name, state.time);
-        let moved = state.positions.iter().zip(&scene.model.rest_positions).map(|(a, b)| (*a - *b).length()).fold(0.0, f32::max);
+        let moved = state.positions.iter().zip(scene.model.rest_positions()).map(|(a, b)| (*a - *b).length()).fold(0.0, f32::max);
         assert!(moved > 1e-3, "{}: the cloth moves (largest displacement {moved} m)", scene.name);
     }
 }
@@ -110,8 +110,8 @@ fn load_edited(name: &str, edit: impl Fn(&str) -> String) -> Scene {
 #[test]
 fn hanging_falls_from_its_two_corners() {
     let scene = load("hanging");
-    assert_eq!(scene.model.pins.len(), 1);
-    assert_eq!(scene.model.pins[0].vertices, vec![0, 31]);
+    assert_eq!(scene.model.pins().len(), 1);
+    assert_eq!(scene.model.pins()[0].vertices, vec![0, 31]);
     // After 0.2 s the free far edge has fallen nearly freely (½ g t² = 0.196 m),
     // held back a little by the springs; nothing rises above the start plane.
     let (state, _) = run(&scene, 6);
@@ -124,18 +124,18 @@ fn hanging_falls_from_its_two_corners() {
 #[test]
 fn flag_is_pinned_along_its_pole_and_blown_downwind() {
     let scene = load("flag");
-    let pinned = &scene.model.pins[0].vertices;
+    let pinned = &scene.model.pins()[0].vertices;
     assert_eq!(pinned.len(), 24, "the whole i = 0 column");
-    assert!(pinned.iter().all(|&v| scene.model.rest_positions[v as usize].x == 0.0));
+    assert!(pinned.iter().all(|&v| scene.model.rest_positions()[v as usize].x == 0.0));
     // The wind blows along +x and +z: the cloth drifts towards +z.
     let (state, _) = run(&scene, 15);
-    let drift = mean(&state.positions) - mean(&scene.model.rest_positions);
+    let drift = mean(&state.positions) - mean(&scene.model.rest_positions());
     assert!(drift.z > 0.02, "drift {drift}");
 }
 
 /// Vertices within `margin` [m] of a collider's surface (or inside it).
 fn touching(model: &Model, state: &State, collider: usize, margin: f32) -> usize {
-    let c = &model.colliders[collider];
+    let c = &model.colliders()[collider];
     state.positions.iter().filter(|x| c.penetration(**x, state.time) > -margin).count()
 }
 
@@ -158,7 +158,7 @@ fn drape_on_sphere_settles_over_the_sphere() {
 #[test]
 fn drape_on_sphere_still_works_with_marbles_on() {
     let scene = load_edited("drape-on-sphere", |t| t.replace("[output]", "[self_collision]\n\n[output]"));
-    assert!(scene.model.self_collision.is_some());
+    assert!(scene.model.self_collision().is_some());
     // Through the contact (it starts at frame 5) with every invariant checked after every step.
     let (state, last) = run(&scene, 20);
     assert!(last.contacts.contacts > 50, "{:?}", last.contacts);
@@ -194,7 +194,7 @@ fn pole_towel_hangs_down_both_sides() {
 #[test]
 fn mesh_drape_rests_on_the_torus_mesh() {
     let scene = load("mesh-drape");
-    let drape::collide::Shape::Mesh(mesh) = scene.model.colliders[0].shape() else { panic!("a mesh collider") };
+    let drape::collide::Shape::Mesh(mesh) = scene.model.colliders()[0].shape() else { panic!("a mesh collider") };
     assert_eq!((mesh.positions().len(), mesh.triangles().len()), (48 * 24, 2 * 48 * 24));
     let (state, last) = run(&scene, 12);
     assert!(last.contacts.contacts > 50, "{:?}", last.contacts);
@@ -205,14 +205,14 @@ fn mesh_drape_rests_on_the_torus_mesh() {
 fn pinned_middle_folds_without_passing_through_itself_and_no_self_does_not() {
     let with = load("pinned-middle");
     let without = load("pinned-middle-no-self");
-    assert!(with.model.self_collision.is_some() && without.model.self_collision.is_none());
-    assert_eq!(with.model.rest_positions, without.model.rest_positions, "the same cloth");
+    assert!(with.model.self_collision().is_some() && without.model.self_collision().is_none());
+    assert_eq!(with.model.rest_positions(), without.model.rest_positions(), "the same cloth");
     // The notes' demo, 3 s simulated: every step of `run` checked that the
     // back-up response left no overlapping marbles.
     let frames = (3.0 * with.timing.fps).round() as u32;
     let (a, _) = run(&with, frames);
     let (b, _) = run(&without, frames);
-    let crossings = |s: &State, m: &Model| drape::intersect::count_self_intersections(&s.positions, &m.triangles);
+    let crossings = |s: &State, m: &Model| drape::intersect::count_self_intersections(&s.positions, &m.triangles());
     let (ca, cb) = (crossings(&a, &with.model), crossings(&b, &without.model));
     println!("pinned-middle at 3 s: {ca} intersecting triangle pairs with marbles, {cb} without");
     assert_eq!(ca, 0);

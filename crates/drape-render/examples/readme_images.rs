@@ -17,7 +17,7 @@ fn simulate(name: &str) -> Result<(drape::Model, Vec<Frame>, f32), Box<dyn std::
     let mut solver = Solver::new(&model, scene.solver);
     let mut frames = vec![Frame { time: 0.0, positions: state.positions.clone() }];
     for _ in 0..scene.timing.frames {
-        solver.frame(&model, &mut state, 1.0 / scene.timing.fps, scene.timing.substeps)?;
+        solver.frame(&model, &mut state, &drape::Control::NONE, scene.timing.clock())?;
         frames.push(Frame { time: state.time, positions: state.positions.clone() });
     }
     eprintln!("{name}: {} frames simulated", frames.len());

@@ -27,7 +27,7 @@ pub fn drape_on_sphere(n: u32) -> Model {
 pub fn draped_positions(model: &Model) -> Vec<Vec3> {
     let r = SPHERE_RADIUS * 1.02;
     model
-        .rest_positions
+        .rest_positions()
         .iter()
         .map(|p| {
             let (d, phi) = ((p.x * p.x + p.z * p.z).sqrt(), p.z.atan2(p.x));

@@ -17,7 +17,7 @@ fn run() -> (drape::Model, Vec<Frame>) {
     let mut solver = Solver::new(&model, SolverSettings::default());
     let mut frames = vec![Frame { time: 0.0, positions: state.positions.clone() }];
     for _ in 0..4 {
-        solver.frame(&model, &mut state, 1.0 / 30.0, 40).unwrap();
+        solver.frame(&model, &mut state, &drape::Control::NONE, drape::Clock::new(1.0 / 30.0, 40)).unwrap();
         frames.push(Frame { time: state.time, positions: state.positions.clone() });
     }
     (model, frames)

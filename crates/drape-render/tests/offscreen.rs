@@ -34,7 +34,7 @@ fn cloth_draped_over_a_sphere_shows_its_front_over_a_plausible_area() {
     // The cloth is framed to fill the picture, and nothing stands in front of
     // it: what shows as cloth must match the projected triangles (less the
     // anti-aliased rim and parts of the skirt hidden behind the sphere).
-    let oracle = projected_coverage(&camera, &positions, &model.triangles, w, h).iter().filter(|&&b| b).count();
+    let oracle = projected_coverage(&camera, &positions, &model.triangles(), w, h).iter().filter(|&&b| b).count();
     let cloth = front + back;
     let ratio = cloth as f64 / oracle as f64;
     assert!(oracle > (w * h / 6) as usize, "the oracle covers only {oracle} pixels: the framing is off");
@@ -53,12 +53,12 @@ fn the_front_shows_from_above_and_the_back_from_below() {
     let Some(mut r) = renderer(w, h) else { return };
     let model = flat_cloth();
     // Which side is the front: the triangles wind counter-clockwise around it.
-    let [a, b, c] = model.triangles[0].map(|i| model.rest_positions[i as usize]);
+    let [a, b, c] = model.triangles()[0].map(|i| model.rest_positions()[i as usize]);
     let up = (b - a).cross(c - a).y > 0.0;
     let colours = ClothColours::default();
     for (eye_y, looks_at_front) in [(2.0f32, up), (-2.0, !up)] {
         let camera = Camera::look_at(Vec3::new(0.3, eye_y, 1.2), Vec3::ZERO, 45.0);
-        let mut scene = SceneView::of_model(&model, &model.rest_positions, 0.0, camera);
+        let mut scene = SceneView::of_model(&model, &model.rest_positions(), 0.0, camera);
         // No floor: from below it would hide the cloth.
         scene.options.floor = false;
         let img = r.render(&scene).unwrap();
@@ -77,7 +77,7 @@ fn wireframe_draws_dark_lines_over_the_cloth() {
     let Some(mut r) = renderer(w, h) else { return };
     let model = flat_cloth();
     let camera = Camera::look_at(Vec3::new(0.0, 1.6, 0.4), Vec3::ZERO, 45.0);
-    let mut scene = SceneView::of_model(&model, &model.rest_positions, 0.0, camera);
+    let mut scene = SceneView::of_model(&model, &model.rest_positions(), 0.0, camera);
     let plain = r.render(&scene).unwrap();
     scene.options.wireframe = true;
     let wired = r.render(&scene).unwrap();

@@ -1,8 +1,9 @@
 //! The viewer's simulation, without a window: grabbing pulls a vertex,
-//! toggles reach the model, reset goes back to the start.
+//! toggles reach the step through its control (the model stays as
+//! built), reset goes back to the start.
 
 use drape::collide::Response;
-use drape::{SolverSettings, Vec3};
+use drape::{MarbleControl, SolverSettings, Vec3};
 use drape_render::viewer::{Controls, Grab, ModelSimulation, Simulation};
 
 fn sim() -> ModelSimulation {
@@ -15,12 +16,12 @@ fn a_grabbed_vertex_follows_the_mouse_and_gets_its_mass_back() {
     let v = 0u32;
     let start = s.scene().positions[v as usize];
     let target = start + Vec3::new(0.0, 0.3, 0.0);
-    let mass = s.model().inv_mass[v as usize];
+    let mass = s.model().inv_mass()[v as usize];
     assert!(s.can_grab(v));
     s.set_grab(Some(Grab { vertex: v, target }));
-    assert_eq!(s.model().inv_mass[v as usize], 0.0, "held vertices are kinematic");
     for _ in 0..10 {
         s.advance().unwrap();
+        assert_eq!(s.control().held.first().map(|h| h.0), Some(v), "held vertices are kinematic, through the control");
     }
     let held = s.scene().positions[v as usize];
     assert!((held - target).length() < 1e-3, "the vertex reached the target: {held} vs {target}");
@@ -28,7 +29,8 @@ fn a_grabbed_vertex_follows_the_mouse_and_gets_its_mass_back() {
     let neighbour = s.scene().positions[1];
     assert!(neighbour.y > start.y, "neighbour at {neighbour}");
     s.set_grab(None);
-    assert_eq!(s.model().inv_mass[v as usize], mass);
+    assert!(s.control().held.is_empty());
+    assert_eq!(s.model().inv_mass()[v as usize], mass, "the model is never written");
     for _ in 0..30 {
         s.advance().unwrap();
     }
@@ -47,15 +49,16 @@ fn a_fast_pull_is_limited_per_step_and_never_blows_up() {
 }
 
 #[test]
-fn toggles_change_the_model_and_reset_returns_to_the_start() {
+fn toggles_change_the_control_and_reset_returns_to_the_start() {
     let mut s = sim();
     assert_eq!(s.controls(), Controls { self_collision: false, response: None });
     s.set_controls(Controls { self_collision: true, response: Some(Response::Stick) }).unwrap();
-    assert!(s.model().self_collision.is_some());
-    assert!(s.model().colliders.iter().all(|c| c.response() == Response::Stick));
+    assert!(matches!(s.control().marbles, MarbleControl::On(_)));
+    assert_eq!(s.control().response, Some(Response::Stick));
     s.set_controls(Controls { self_collision: false, response: None }).unwrap();
-    assert!(s.model().self_collision.is_none());
-    assert_eq!(s.model().colliders[0].response(), Response::Friction(0.3), "each collider's own response is back");
+    assert_eq!(s.control().marbles, MarbleControl::Off);
+    assert_eq!(s.control().response, None, "each collider's own response is back");
+    assert_eq!(s.model().colliders()[0].response(), Response::Friction(0.3), "the model is never written");
     let first = s.scene().positions.to_vec();
     let stats = s.advance().unwrap();
     assert_eq!(stats.steps, 40);

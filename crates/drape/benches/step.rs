@@ -24,7 +24,7 @@ fn setup(scene: u32, n: u32, marbles: Marbles, warm: u32) -> (Model, State, Solv
     let model = peer_scenes::model(scene, n, marbles);
     let mut state = State::new(&model);
     let mut solver = Solver::new(&model, SolverSettings::default());
-    solver.steps(&model, &mut state, peer_scenes::dt(n), warm).expect("stable");
+    solver.steps(&model, &mut state, &Control::NONE, peer_scenes::dt(n), warm).expect("stable");
     (model, state, solver)
 }
 
@@ -32,21 +32,21 @@ fn setup(scene: u32, n: u32, marbles: Marbles, warm: u32) -> (Model, State, Solv
 fn scene1_step(b: Bencher, n: u32) {
     let (model, mut state, mut solver) = setup(1, n, Marbles::Off, 200);
     let dt = peer_scenes::dt(n);
-    b.counter(divan::counter::ItemsCount::new(n * n * BATCH)).bench_local(|| solver.steps(&model, &mut state, dt, BATCH).expect("stable"));
+    b.counter(divan::counter::ItemsCount::new(n * n * BATCH)).bench_local(|| solver.steps(&model, &mut state, &Control::NONE, dt, BATCH).expect("stable"));
 }
 
 #[divan::bench(args = [32, 64, 128, 256, 512], sample_count = 10)]
 fn scene2_step_back_up(b: Bencher, n: u32) {
     let (model, mut state, mut solver) = setup(2, n, Marbles::BackUp, 200);
     let dt = peer_scenes::dt(n);
-    b.counter(divan::counter::ItemsCount::new(n * n * BATCH)).bench_local(|| solver.steps(&model, &mut state, dt, BATCH).expect("stable"));
+    b.counter(divan::counter::ItemsCount::new(n * n * BATCH)).bench_local(|| solver.steps(&model, &mut state, &Control::NONE, dt, BATCH).expect("stable"));
 }
 
 #[divan::bench(args = [64, 128, 256], sample_count = 10)]
 fn scene2_step_separate(b: Bencher, n: u32) {
     let (model, mut state, mut solver) = setup(2, n, Marbles::Separate, 200);
     let dt = peer_scenes::dt(n);
-    b.counter(divan::counter::ItemsCount::new(n * n * BATCH)).bench_local(|| solver.steps(&model, &mut state, dt, BATCH).expect("stable"));
+    b.counter(divan::counter::ItemsCount::new(n * n * BATCH)).bench_local(|| solver.steps(&model, &mut state, &Control::NONE, dt, BATCH).expect("stable"));
 }
 
 /// The cloth–object response alone, on a cloth lying on the sphere.
@@ -67,7 +67,7 @@ fn collision_response(b: Bencher, n: u32) {
 #[divan::bench(args = [64, 128], sample_count = 10)]
 fn self_intersection_check(b: Bencher, n: u32) {
     let (model, state, _) = setup(2, n, Marbles::Off, 3000);
-    b.counter(divan::counter::ItemsCount::new(model.triangles.len())).bench_local(|| intersect::count_self_intersections(&state.positions, &model.triangles));
+    b.counter(divan::counter::ItemsCount::new(model.triangles().len())).bench_local(|| intersect::count_self_intersections(&state.positions, &model.triangles()));
 }
 
 /// Building the marbles' spatial hash (the parallel counting sort) over the
@@ -78,5 +78,5 @@ fn spatial_hash_build(b: Bencher, n: u32) {
     let reach = 1.5 / (n - 1) as f32;
     let mut hash = self_collision::spatial_hash::SpatialHash::default();
     // On a worker of the pool, as the solver's steps run.
-    b.counter(divan::counter::ItemsCount::new(n * n)).bench_local(|| drape::parallel::Pool::default().run(|| hash.build(&state.positions, reach)));
+    b.counter(divan::counter::ItemsCount::new(n * n)).bench_local(|| drape::testing::on_worker(|| hash.build(&state.positions, reach)));
 }

@@ -5,9 +5,8 @@
 //! Options: --scene 1|2, --n N, --threads T, --substeps S, --sim-time T [s]
 //! (overrides --substeps), --warmup W, --marbles off|back-up|separate
 //! (scene 2, default back-up), --obj FILE (final mesh), --json FILE (append).
-//! With `AB=1` (and `--features drape/experiment`) it times the two variants
-//! of an experiment wired to `drape::experiment::on` against each other,
-//! batch by batch, and prints their ratio to standard error.
+//! To time two builds against each other, alternate their binaries
+//! (`bench/ab.sh`).
 
 #[path = "../benches/common/peer_scenes.rs"]
 mod peer_scenes;
@@ -34,7 +33,7 @@ fn main() {
     let mut state = State::new(&model);
     let mut solver = Solver::new(&model, SolverSettings::default());
     for _ in 0..warmup {
-        solver.step(&model, &mut state, dt).expect("the benchmark is stable");
+        solver.step(&model, &mut state, &Control::NONE, dt).expect("the benchmark is stable");
     }
     let t0 = Instant::now();
     let mut max_overlaps = 0;
@@ -42,26 +41,12 @@ fn main() {
     let mut left = total;
     // Each full batch's rate too: on a shared host the fastest batch shows the code's own speed.
     let mut batch_rates = Vec::new();
-    // AB=1: variant A and B of an experiment (`drape::experiment`) batch by batch, A B B A …
-    let ab = std::env::var_os("AB").is_some();
-    if ab && !drape::experiment::set(false) {
-        eprintln!("AB=1 needs the library built with `--features drape/experiment`");
-        std::process::exit(2);
-    }
-    let mut ab_rates: [Vec<f64>; 2] = [Vec::new(), Vec::new()];
-    let mut batch = 0usize;
     while left > 0 {
         let count = left.min(100);
-        let b = ab && batch.div_ceil(2) % 2 == 1;
-        if ab {
-            drape::experiment::set(b);
-        }
-        batch += 1;
         let tb = Instant::now();
-        let r = solver.steps(&model, &mut state, dt, count as u32).expect("the benchmark is stable");
+        let r = solver.steps(&model, &mut state, &Control::NONE, dt, count as u32).expect("the benchmark is stable");
         if count == 100 {
             batch_rates.push(count as f64 * (n * n) as f64 / tb.elapsed().as_secs_f64());
-            ab_rates[b as usize].extend(batch_rates.last());
         }
         max_overlaps = max_overlaps.max(r.marbles.most_remaining_pairs);
         left -= count;
@@ -70,18 +55,15 @@ fn main() {
     if std::env::var_os("PEER_SCENE_BATCHES").is_some() {
         eprintln!("batch rates: {:?}", batch_rates.iter().map(|r| format!("{r:.2e}")).collect::<Vec<_>>());
     }
-    if ab {
-        print_ab(&mut ab_rates);
-    }
     batch_rates.sort_by(f64::total_cmp);
     let fastest = batch_rates.last().copied().unwrap_or(f64::NAN);
     let median = batch_rates.get(batch_rates.len() / 2).copied().unwrap_or(f64::NAN);
     let p = &state.positions;
     let h = 1.0 / (n - 1) as f32;
     let (mut smax, mut ssum, mut smin, mut count) = (0.0f32, 0.0f64, f32::MAX, 0usize);
-    for (s, kind) in model.springs.kind.iter().enumerate() {
-        if *kind == drape::topology::SpringKind::Structural {
-            let l = (p[model.springs.a[s] as usize] - p[model.springs.b[s] as usize]).length() / h;
+    for (s, kind) in model.springs().kind.iter().enumerate() {
+        if *kind == drape::SpringKind::Structural {
+            let l = (p[model.springs().a[s] as usize] - p[model.springs().b[s] as usize]).length() / h;
             (smax, smin, ssum, count) = (smax.max(l), smin.min(l), ssum + l as f64, count + 1);
         }
     }
@@ -100,7 +82,7 @@ fn main() {
         let inside = d.iter().filter(|&&x| x < peer_scenes::SPHERE_RADIUS - 1e-6).count();
         json += &format!(", \"min_dist_minus_radius\": {:.6e}, \"n_inside\": {inside}", min - peer_scenes::SPHERE_RADIUS);
     } else {
-        let crossings = drape::intersect::count_self_intersections(p, &model.triangles);
+        let crossings = drape::intersect::count_self_intersections(p, &model.triangles());
         json += &format!(", \"self_intersections\": {crossings}, \"overlapping_marble_pairs_max\": {max_overlaps}");
     }
     json += "}";
@@ -114,29 +96,9 @@ fn main() {
         for x in p {
             s += &format!("v {} {} {}\n", x.x, x.y, x.z);
         }
-        for t in &model.triangles {
+        for t in model.triangles() {
             s += &format!("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
         }
         std::fs::write(&path, s).expect("--obj: file can be written");
     }
-}
-
-/// The median ratio B/A of neighbouring batches (the i-th A and the i-th B
-/// of A B B A A B …) with its quartiles, and each variant's median rate.
-fn print_ab(rates: &mut [Vec<f64>; 2]) {
-    let pairs = rates[0].len().min(rates[1].len());
-    let mut ratio: Vec<f64> = (0..pairs).map(|i| rates[1][i] / rates[0][i]).collect();
-    ratio.sort_by(f64::total_cmp);
-    for r in rates.iter_mut() {
-        r.sort_by(f64::total_cmp);
-    }
-    let at = |v: &[f64], q: usize| v.get(v.len() * q / 4).copied().unwrap_or(f64::NAN);
-    eprintln!(
-        "AB: {pairs} pairs of batches, ratio B/A median {:.4} (quartiles {:.4} … {:.4}); A median {:.3e}, B median {:.3e} vertex-substeps/s",
-        at(&ratio, 2),
-        at(&ratio, 1),
-        at(&ratio, 3),
-        at(&rates[0], 2),
-        at(&rates[1], 2)
-    );
 }

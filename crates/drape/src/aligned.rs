@@ -5,13 +5,11 @@
 //! ordinary `Vec<f32>` (16-byte aligned by the allocator) every such block
 //! straddles two cache lines, and a store that straddles two lines costs
 //! about two. Rows that start at a multiple of 16 floats in an aligned
-//! buffer keep every block on one line: aligning the stencil's rings
-//! measured +7 % on a whole scene-1 step (see `BENCHMARKS.md`).
+//! buffer keep every block on one line.
 //!
 //! The grid stencil's spring parameters live in one such buffer too, packed
-//! row by row. (As 18 separate aligned arrays of one size, the same row of
-//! each fell into the same level-1 cache sets, and the step was slower than
-//! with unaligned ones.)
+//! row by row: as separate aligned arrays of one size, the same row of each
+//! would fall into the same level-1 cache sets.
 
 use std::ops::{Deref, DerefMut};
 

@@ -67,6 +67,9 @@ pub enum StepError {
         /// What usually fixes it.
         hint: &'static str,
     },
+    /// A [`crate::Control`] that does not fit the model.
+    #[error("control: {0}")]
+    InvalidControl(String),
     /// A time step that is not a positive finite number.
     #[error("time step must be a positive finite number of seconds, got {0}")]
     InvalidTimeStep(f32),

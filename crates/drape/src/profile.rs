@@ -3,10 +3,10 @@
 //! measured on its own ([`parts`]), since the symplectic Euler step fuses
 //! forces, integration and the cloth–object response into one pass.
 
-use crate::integrate::{Integrator, IntegratorScratch};
 use crate::model::Model;
 use crate::state::State;
-use crate::{collide, forces};
+use crate::collide;
+use crate::forces::{Forces, Inputs};
 use glam::Vec3;
 use std::time::{Duration, Instant};
 
@@ -27,6 +27,9 @@ pub struct Profile {
     pub marbles: Duration,
     /// The blow-up guard's own passes (most checks ride along in the fused step).
     pub guard: Duration,
+    /// The integrator resolved the cloth–object contacts in its own pass
+    /// (so `forces_and_integration` includes them).
+    pub fused_contacts: bool,
 }
 
 impl Profile {
@@ -69,9 +72,10 @@ pub struct Parts {
 /// does), or each parallel loop's hand-off to the workers is timed too.
 pub fn parts(model: &Model, state: &State, dt: f32, collision_passes: u32, reps: usize) -> Parts {
     let n = state.positions.len();
-    let mut scratch = IntegratorScratch::new(n, Integrator::SymplecticEuler);
+    let mut evaluator = Forces::new(model);
     let mut force = vec![Vec3::ZERO; n];
-    let forces = median(reps, || forces::compute(model, &state.positions, &state.velocities, &mut scratch.forces, &mut force));
+    let at = Inputs { x: &state.positions, v: &state.velocities, inv_mass: &model.inv_mass, stretch2: None };
+    let forces = median(reps, || evaluator.compute(model, at, &mut force));
     let mut free = state.clone();
     let integration = median(reps, || kick_drift(model, &force, dt, &mut free));
     // Each repetition starts from the state advanced without the response.

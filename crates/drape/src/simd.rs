@@ -17,9 +17,8 @@
 //! AoS ↔ SoA copies and the lane masks) are the methods of an [`Isa`]: each
 //! copy of a kernel gets its own as a value, [`Avx512`] in the AVX-512 copy
 //! and [`Plain`] (lane by lane) in the others, so the choice is made once
-//! per kernel call and the AVX-512 versions inline into the kernel. Asked
-//! of the processor at every block instead, the choice (and the bounding-ball
-//! test's call) cost 2–3 % of a scene-1 step (BENCHMARKS.md).
+//! per kernel call and the AVX-512 versions inline into the kernel rather
+//! than being chosen at every block.
 
 /// `multiversion!(fn name<G: Bound>(args) -> R => body)` defines `name`,
 /// which calls the `#[inline(always)]` function `body(isa, args)` through a
@@ -418,7 +417,7 @@ mod tests {
             let mut solver = Solver::new(&model, SolverSettings::default());
             let mut contacts = 0;
             for _ in 0..1200 {
-                contacts += solver.step(&model, &mut state, 1.0 / 4000.0).unwrap().contacts.contacts;
+                contacts += solver.step(&model, &mut state, &crate::Control::NONE, 1.0 / 4000.0).unwrap().contacts.contacts;
             }
             assert!(contacts > 0, "the cloth never reached the sphere");
             state.positions.iter().chain(&state.velocities).flat_map(|v| v.to_array().map(f32::to_bits)).collect::<Vec<_>>()

@@ -1,11 +1,17 @@
-//! The [`Solver`]: one step is integrate → cloth–object response →
-//! marble (cloth–cloth) response → blow-up guard. The solver holds only
-//! scratch buffers; everything persistent is in the [`Model`] and [`State`].
+//! The [`Solver`]: one step is a pipeline of stages — kinematic vertices
+//! (pins, held vertices) → the integrator ([`crate::integrate`]) →
+//! cloth–object response ([`crate::collide`], unless the integrator resolved
+//! it on the way) → marbles ([`crate::self_collision`]) → the guard
+//! ([`crate::guard`]). The solver owns time and the scratch of its stages;
+//! everything persistent is in the [`Model`] and [`State`], the run-time
+//! inputs in a [`Control`].
 
-use crate::collide::{self, ContactStats};
-use crate::error::{BLOWUP_HINT, StepError};
-use crate::integrate::{self, Integrator, IntegratorScratch};
-use crate::error::ThreadsError;
+use crate::clock::Clock;
+use crate::collide::{self, ContactQuery, ContactStats};
+use crate::control::Control;
+use crate::error::{StepError, ThreadsError};
+use crate::guard::{Guard, StepDone};
+use crate::integrate::{Integrator, Step, TimeStepper};
 use crate::model::Model;
 use crate::parallel::Pool;
 use crate::profile::{Laps, Profile};
@@ -13,13 +19,10 @@ use crate::self_collision::{self, MarbleStats};
 use crate::state::State;
 use glam::Vec3;
 
-/// Steps between two checks of the stretch limit.
-const STRETCH_CHECK_INTERVAL: u64 = 8;
-
 /// How the solver steps. Physical parameters live in the [`Model`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolverSettings {
-    /// Default [`Integrator::SymplecticEuler`].
+    /// Default [`Integrator::SYMPLECTIC_EULER`].
     pub integrator: Integrator,
     /// Blow-up guard: a spring longer than this multiple of its rest length
     /// stops the simulation. Dimensionless; default 10 — no cloth stretches
@@ -32,7 +35,7 @@ pub struct SolverSettings {
 
 impl Default for SolverSettings {
     fn default() -> Self {
-        SolverSettings { integrator: Integrator::SymplecticEuler, max_stretch: 10.0, collision_passes: 4 }
+        SolverSettings { integrator: Integrator::SYMPLECTIC_EULER, max_stretch: 10.0, collision_passes: 4 }
     }
 }
 
@@ -51,13 +54,19 @@ impl StepReport {
     }
 }
 
-/// Steps a [`State`] of a [`Model`]. Holds scratch buffers only.
+/// Steps a [`State`] of a [`Model`]. Holds its stages' scratch only; a
+/// clone shares its thread pool.
 #[derive(Debug, Clone)]
 pub struct Solver {
     settings: SolverSettings,
-    integrator: IntegratorScratch,
+    stepper: Box<dyn TimeStepper>,
+    guard: Guard,
     /// Positions at the start of the current step.
     start: Vec<Vec3>,
+    /// Kinematic vertices and their positions at the end of the step.
+    kinematic: Vec<(u32, Vec3)>,
+    /// The model's inverse masses with the held vertices' set to 0, when the control holds some.
+    held_inv_mass: Vec<f32>,
     marbles: self_collision::Workspace,
     pool: Pool,
     /// Phase times, when profiling is on.
@@ -69,8 +78,11 @@ impl Solver {
         let n = model.vertex_count();
         Solver {
             settings,
-            integrator: IntegratorScratch::new(n, settings.integrator),
+            stepper: settings.integrator.build(model),
+            guard: Guard { max_stretch: settings.max_stretch },
             start: vec![Vec3::ZERO; n],
+            kinematic: Vec::new(),
+            held_inv_mass: Vec::new(),
             marbles: self_collision::Workspace::default(),
             pool: Pool::default(),
             profile: None,
@@ -101,72 +113,108 @@ impl Solver {
         Ok(self)
     }
 
+    /// Threads this solver's parallel loops run on.
+    pub fn threads(&self) -> usize {
+        self.pool.run(crate::parallel::threads)
+    }
+
     pub fn settings(&self) -> &SolverSettings {
         &self.settings
     }
 
-    /// Advances `state` by `dt` seconds.
-    pub fn step(&mut self, model: &Model, state: &mut State, dt: f32) -> Result<StepReport, StepError> {
+    /// Advances `state` by `dt` seconds under `control` ([`Control::NONE`]:
+    /// the model as built).
+    pub fn step(&mut self, model: &Model, state: &mut State, control: &Control, dt: f32) -> Result<StepReport, StepError> {
         let pool = self.pool.clone();
-        pool.run(|| self.step_on_worker(model, state, dt))
+        pool.run(|| {
+            control.check(model)?;
+            self.step_on_worker(model, state, control, dt)
+        })
     }
 
-    /// Advances by one frame of `frame_dt` seconds in `substeps` equal steps.
-    pub fn frame(&mut self, model: &Model, state: &mut State, frame_dt: f32, substeps: u32) -> Result<StepReport, StepError> {
-        self.steps(model, state, frame_dt / substeps.max(1) as f32, substeps.max(1))
+    /// Advances by one frame of `clock`: its substeps, each of its step length.
+    pub fn frame(&mut self, model: &Model, state: &mut State, control: &Control, clock: Clock) -> Result<StepReport, StepError> {
+        self.steps(model, state, control, clock.step_dt(), clock.substeps())
     }
 
     /// Takes `count` steps of `dt` seconds, all on one worker thread (see
     /// [`crate::parallel::Pool::run`]: much cheaper than `count` calls of
     /// [`Self::step`] for a small cloth), and checks the whole guard at the end.
-    pub fn steps(&mut self, model: &Model, state: &mut State, dt: f32, count: u32) -> Result<StepReport, StepError> {
+    pub fn steps(&mut self, model: &Model, state: &mut State, control: &Control, dt: f32, count: u32) -> Result<StepReport, StepError> {
         let pool = self.pool.clone();
         pool.run(|| {
+            control.check(model)?;
             let mut total = StepReport::default();
             for _ in 0..count {
-                let r = self.step_on_worker(model, state, dt)?;
+                let r = self.step_on_worker(model, state, control, dt)?;
                 total.merge(&r);
             }
             if count > 0 {
-                self.guard(model, state, state.step - 1, true)?;
+                self.guard.full(self.stepper.layout(), model, state, state.step - 1)?;
             }
             Ok(total)
         })
     }
 
-    fn step_on_worker(&mut self, model: &Model, state: &mut State, dt: f32) -> Result<StepReport, StepError> {
+    fn step_on_worker(&mut self, model: &Model, state: &mut State, control: &Control, dt: f32) -> Result<StepReport, StepError> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(StepError::InvalidTimeStep(dt));
         }
-        let t0 = state.time;
+        let (t0, t1) = (state.time, Clock::advance(state.time, dt));
         let passes = self.settings.collision_passes;
         let profiling = self.profile.is_some();
         let mut profile = self.profile.take().unwrap_or_default();
         let mut laps = Laps::new(profiling);
-        // Runaway stretch persists, so it is enough to look every few steps
-        // (and at the end of every frame); non-finite values are looked for
-        // after every step.
-        let stretch_due = state.step.is_multiple_of(STRETCH_CHECK_INTERVAL);
-        let adv = integrate::advance_timed(
-            self.settings.integrator,
-            model,
-            state,
-            dt,
-            stretch_due.then_some(self.settings.max_stretch),
-            &mut self.integrator,
-            &mut self.start,
-            passes,
-            &mut laps,
-            &mut profile,
-        );
-        let t1 = t0 + dt as f64;
-        let mut report = StepReport { contacts: adv.contacts, ..StepReport::default() };
-        if let Some(settings) = &model.self_collision {
-            report.marbles = self_collision::respond(model, settings, &self.start, state, dt, &mut self.marbles);
+        let stretch_due = Guard::stretch_due(state.step);
+
+        // Kinematic vertices: their velocities over the step are known in
+        // advance (the dashpots of springs touching them see them).
+        kinematic_targets(model, control, t0, t1, state, &mut self.kinematic);
+        let inv_mass: &[f32] = if control.held.is_empty() {
+            &model.inv_mass
+        } else {
+            self.held_inv_mass.clone_from(&model.inv_mass);
+            for &(v, _) in &control.held {
+                self.held_inv_mass[v as usize] = 0.0;
+            }
+            &self.held_inv_mass
+        };
+        let contacts = ContactQuery::new(model, control, t0, t1, passes);
+        laps.lap(&mut profile.setup);
+
+        let step = Step { model, inv_mass, t0, dt, contacts: contacts.as_ref(), max_stretch: stretch_due.then_some(self.settings.max_stretch) };
+        let mut advanced = self.stepper.advance(&step, state, &mut self.start);
+        // Written back after integrating, so every integrator leaves them exactly on target.
+        let mut kinematic_finite = true;
+        for &(v, p) in &self.kinematic {
+            state.positions[v as usize] = p;
+            kinematic_finite &= p.is_finite();
+        }
+        if let Some(c) = &mut advanced.checked {
+            c.non_finite |= !kinematic_finite;
+        }
+        laps.lap(&mut profile.forces_and_integration);
+        profile.fused_contacts = advanced.contacts.is_some();
+
+        let mut report = StepReport::default();
+        if let Some(q) = &contacts {
+            report.contacts = match advanced.contacts {
+                Some(c) => c,
+                None => {
+                    let c = collide::respond_with(q, inv_mass, &self.start, state);
+                    laps.lap(&mut profile.object_collisions);
+                    c
+                }
+            };
+        }
+        if let Some(settings) = control.marbles(model) {
+            report.marbles = self_collision::respond(model, settings, inv_mass, &self.start, state, &mut self.marbles);
             laps.lap(&mut profile.marbles);
-            if report.marbles.moved > 0 && !model.colliders.is_empty() {
+            if let Some(q) = &contacts
+                && report.marbles.moved > 0
+            {
                 // Backing up must not leave a vertex inside an object.
-                let again = collide::respond(model, &self.start, state, t0, t1, passes);
+                let again = collide::respond_with(q, inv_mass, &self.start, state);
                 report.contacts.still_inside = again.still_inside;
                 laps.lap(&mut profile.object_collisions);
             }
@@ -174,10 +222,8 @@ impl Solver {
         state.time = t1;
         let step = state.step;
         state.step += 1;
-        let guarded = match adv.checked {
-            Some(c) => self.guard_after_fused(model, state, c, report.marbles.moved > 0, step, t0),
-            None => self.guard(model, state, step, stretch_due),
-        };
+        let done = StepDone { start: &self.start, checked: advanced.checked, moved: report.marbles.moved > 0, stretch_due, step, t0 };
+        let guarded = self.guard.after_step(self.stepper.layout(), model, state, &done);
         laps.lap(&mut profile.guard);
         if profiling {
             profile.steps += 1;
@@ -186,73 +232,25 @@ impl Solver {
         guarded?;
         Ok(report)
     }
-
-    /// The guard after a fused step, which checked every new value (and,
-    /// when due, every spring of the start-of-step positions, at `t0`) on the
-    /// way, nearly for free: what is left is to find the culprit when it
-    /// found one, and to look again at values the marbles `moved` afterwards.
-    fn guard_after_fused(&self, model: &Model, state: &State, c: integrate::Checked, moved: bool, step: u64, t0: f64) -> Result<(), StepError> {
-        if c.overstretched_at_start {
-            self.check_stretch(model, &self.start, step.saturating_sub(1), t0)?;
-        }
-        if c.non_finite || moved {
-            self.check_finite(state, step)?;
-        }
-        Ok(())
-    }
-
-    /// The blow-up guard: every value finite, no spring past the stretch limit.
-    fn guard(&self, model: &Model, state: &State, step: u64, stretch: bool) -> Result<(), StepError> {
-        self.check_finite(state, step)?;
-        if stretch { self.check_stretch(model, &state.positions, step, state.time) } else { Ok(()) }
-    }
-
-    fn check_finite(&self, state: &State, step: u64) -> Result<(), StepError> {
-        if all_finite(&state.positions) && all_finite(&state.velocities) {
-            return Ok(());
-        }
-        let fail = |vertex: usize, cause: String| StepError::BlowUp { step, time: state.time, vertex: vertex as u32, cause, hint: BLOWUP_HINT };
-        for (i, (x, v)) in state.positions.iter().zip(&state.velocities).enumerate() {
-            if !x.is_finite() {
-                return Err(fail(i, format!("non-finite position {x}")));
-            }
-            if !v.is_finite() {
-                return Err(fail(i, format!("non-finite velocity {v}")));
-            }
-        }
-        Ok(())
-    }
-
-    /// No spring of `positions` (the state after `step`, at `time`) past the stretch limit.
-    fn check_stretch(&self, model: &Model, positions: &[Vec3], step: u64, time: f64) -> Result<(), StepError> {
-        // The quick test first; which spring, only when there is one.
-        if !model.any_overstretched(positions, self.settings.max_stretch) {
-            return Ok(());
-        }
-        let Some(s) = model.springs.first_overstretched(positions, self.settings.max_stretch) else { return Ok(()) };
-        let sp = &model.springs;
-        let ratio = (positions[sp.a[s] as usize] - positions[sp.b[s] as usize]).length() / sp.rest[s];
-        Err(StepError::BlowUp {
-            step,
-            time,
-            vertex: sp.a[s],
-            cause: format!("a {} spring stretched to {ratio:.1}x its rest length (limit {}x)", sp.kind[s].name(), self.settings.max_stretch),
-            hint: BLOWUP_HINT,
-        })
-    }
 }
 
-/// True when no component is NaN or infinite: a branch-free pass over the
-/// raw floats, cheap enough for every step.
-fn all_finite(values: &[Vec3]) -> bool {
-    finite_floats(bytemuck::cast_slice(values))
-}
-
-crate::simd::multiversion! {
-    fn finite_floats(flat: &[f32]) -> bool => finite_floats_body
-}
-
-#[inline(always)]
-fn finite_floats_body(_: impl crate::simd::Isa, flat: &[f32]) -> bool {
-    flat.chunks(1024).all(|c| c.iter().fold(true, |ok, x| ok & x.is_finite()))
+/// The kinematic vertices' positions at `t1` into `out` — pinned ones where
+/// their group is, held ones at the control's target — and their velocities
+/// in `state` set to their mean over `[t0, t1]`.
+fn kinematic_targets(model: &Model, control: &Control, t0: f64, t1: f64, state: &mut State, out: &mut Vec<(u32, Vec3)>) {
+    out.clear();
+    let inv_dt = (1.0 / (t1 - t0)) as f32;
+    for g in &model.pins {
+        let (p0, p1) = (g.pose(t0), g.pose(t1));
+        for &v in &g.vertices {
+            let r = model.rest_positions[v as usize];
+            let (a, b) = (g.target(r, p0), g.target(r, p1));
+            state.velocities[v as usize] = (b - a) * inv_dt;
+            out.push((v, b));
+        }
+    }
+    for &(v, target) in &control.held {
+        state.velocities[v as usize] = (target - state.positions[v as usize]) * inv_dt;
+        out.push((v, target));
+    }
 }

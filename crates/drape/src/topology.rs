@@ -188,6 +188,12 @@ impl Csr {
         }
         Csr { offsets, items }
     }
+    /// Sorts the items of every row.
+    pub fn sort_rows(&mut self) {
+        for r in 0..self.rows() {
+            self.items[self.offsets[r] as usize..self.offsets[r + 1] as usize].sort_unstable();
+        }
+    }
     #[inline]
     pub fn row(&self, r: usize) -> &[u32] {
         &self.items[self.offsets[r] as usize..self.offsets[r + 1] as usize]

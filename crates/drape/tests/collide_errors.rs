@@ -37,10 +37,11 @@ fn negative_or_zero_sizes_are_refused() {
     assert!(make(Shape::Capsule { radius: 0.5, half_height: 0.0 }, still(), Response::Slide, 0.0).is_ok());
 }
 
+/// The field is the scene file's key, `mu`.
 #[test]
 fn negative_friction_is_refused_and_zero_is_slide() {
-    refused(make(Shape::Plane, still(), Response::Friction(-0.1), 0.0), "collider[2].friction", &["non-negative", "-0.1"]);
-    refused(make(Shape::Plane, still(), Response::Friction(f32::INFINITY), 0.0), "collider[2].friction", &["non-negative"]);
+    refused(make(Shape::Plane, still(), Response::Friction(-0.1), 0.0), "collider[2].mu", &["non-negative", "-0.1"]);
+    refused(make(Shape::Plane, still(), Response::Friction(f32::INFINITY), 0.0), "collider[2].mu", &["non-negative"]);
     assert_eq!(make(Shape::Plane, still(), Response::Friction(0.0), 0.0).unwrap().response(), Response::Slide);
 }
 

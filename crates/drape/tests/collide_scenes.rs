@@ -120,7 +120,7 @@ fn cloth_resting_on_a_sphere_comes_to_rest_without_jitter() {
     let mut solver = Solver::new(&m, SolverSettings::default());
     let mut in_contact = 0;
     for _ in 0..8000 {
-        in_contact = solver.step(&m, &mut state, DT).unwrap().contacts.contacts;
+        in_contact = solver.step(&m, &mut state, &Control::NONE, DT).unwrap().contacts.contacts;
     }
     // After 4 s: 0.1 µJ in a 0.2 kg cloth is 1 mm/s rms. A response that
     // left velocity into the surface, or pushed vertices out with a kick,
@@ -191,7 +191,7 @@ fn a_turning_sphere_with_stick_carries_the_cloth_around_its_axis() {
     let mut solver = Solver::new(&m, SolverSettings::default());
     let mut advance = |state: &mut State, steps| {
         for _ in 0..steps {
-            solver.step(&m, state, DT).unwrap();
+            solver.step(&m, state, &Control::NONE, DT).unwrap();
         }
         state.positions.clone()
     };
@@ -223,7 +223,7 @@ fn same_input_gives_the_same_bits() {
         let mut solver = Solver::new(&m, SolverSettings::default());
         let mut reports = Vec::new();
         for _ in 0..600 {
-            reports.push(solver.step(&m, &mut state, DT).unwrap().contacts);
+            reports.push(solver.step(&m, &mut state, &Control::NONE, DT).unwrap().contacts);
         }
         (state, reports)
     };
@@ -246,8 +246,8 @@ fn stick_ends_at_the_carried_start(motion: ColliderMotion, tolerance: f32) {
     for _ in 0..600 {
         let (start, t0) = (state.positions.clone(), state.time);
         let mut free = state.clone();
-        free_solver.step(&free_model, &mut free, DT).unwrap();
-        solver.step(&m, &mut state, DT).unwrap();
+        free_solver.step(&free_model, &mut free, &Control::NONE, DT).unwrap();
+        solver.step(&m, &mut state, &Control::NONE, DT).unwrap();
         let t1 = state.time;
         let (p0, p1) = (ball.pose_at(t0), ball.pose_at(t1));
         for i in 0..m.vertex_count() {

@@ -17,7 +17,7 @@ fn run(threads: usize, integ: Integrator) -> State {
         let mut s = State::new(&model);
         let mut sol = Solver::new(&model, SolverSettings { integrator: integ, ..SolverSettings::default() });
         for _ in 0..100 {
-            sol.step(&model, &mut s, 2e-4).unwrap();
+            sol.step(&model, &mut s, &Control::NONE, 2e-4).unwrap();
         }
         s
     })
@@ -25,7 +25,7 @@ fn run(threads: usize, integ: Integrator) -> State {
 
 #[test]
 fn one_and_two_threads_give_identical_bits() {
-    for integ in [Integrator::SymplecticEuler, Integrator::Rk4] {
+    for integ in [Integrator::SYMPLECTIC_EULER, Integrator::RK4] {
         let a = run(1, integ);
         let b = run(2, integ);
         assert!(a.positions.iter().any(|p| p.y < -1e-3), "the cloth should have moved");
@@ -38,7 +38,7 @@ fn one_and_two_threads_give_identical_bits() {
 fn batched(model: &Model, solver: &mut Solver, count: u32) -> State {
     let mut s = State::new(model);
     for _ in 0..count / 10 {
-        solver.steps(model, &mut s, 2e-4, 10).unwrap();
+        solver.steps(model, &mut s, &Control::NONE, 2e-4, 10).unwrap();
     }
     s
 }

@@ -28,17 +28,17 @@ fn free_fall_matches_the_parabola() {
         let mut s = State::new(&model);
         let mut sol = solver(&model, integ);
         for _ in 0..n {
-            sol.step(&model, &mut s, dt).unwrap();
+            sol.step(&model, &mut s, &Control::NONE, dt).unwrap();
         }
         let t = (n as f32) * dt;
         // The discrete solutions for a constant acceleration: the schemes'
         // known truncation terms, ±½·g·t·dt for the first-order ones.
-        let offset = match integ {
-            Integrator::SymplecticEuler => 0.5 * g * t * dt, // g dt² n(n+1)/2
-            Integrator::ExplicitEuler => -0.5 * g * t * dt,  // g dt² n(n−1)/2
-            Integrator::PositionVerlet | Integrator::Rk4 => Vec3::ZERO,
+        let offset = match integ.name() {
+            "symplectic-euler" => 0.5 * g * t * dt, // g dt² n(n+1)/2
+            "explicit-euler" => -0.5 * g * t * dt,  // g dt² n(n−1)/2
+            _ => Vec3::ZERO,                        // verlet, rk4
         };
-        for (x, x0) in s.positions.iter().zip(&model.rest_positions) {
+        for (x, x0) in s.positions.iter().zip(model.rest_positions()) {
             let exact = *x0 + v0 * t + 0.5 * g * t * t;
             let err = (*x - (exact + offset)).length();
             // f32 rounding over 500 steps of positions of size ~1 m.
@@ -61,7 +61,7 @@ fn measured_period(integ: Integrator, k: f32, m1: f32, m2: f32, dt: f32, t_end: 
     let mut crossings = Vec::new();
     let mut prev = ext(&s);
     while s.time < t_end as f64 {
-        sol.step(&model, &mut s, dt).unwrap();
+        sol.step(&model, &mut s, &Control::NONE, dt).unwrap();
         let e = ext(&s);
         if prev < 0.0 && e >= 0.0 {
             // Linear interpolation of the crossing time.
@@ -79,7 +79,7 @@ fn spring_period_is_two_pi_sqrt_reduced_mass_over_k() {
     let (k, m1, m2) = (50.0f32, 0.3f32, 0.7f32);
     let mu = m1 * m2 / (m1 + m2);
     let expected = 2.0 * std::f32::consts::PI * (mu / k).sqrt();
-    for integ in [Integrator::Rk4, Integrator::SymplecticEuler, Integrator::PositionVerlet] {
+    for integ in [Integrator::RK4, Integrator::SYMPLECTIC_EULER, Integrator::POSITION_VERLET] {
         let p = measured_period(integ, k, m1, m2, expected / 400.0, 10.0 * expected);
         let rel = (p - expected).abs() / expected;
         assert!(rel < 0.01, "{integ:?}: period {p} vs {expected} ({:.3} %)", rel * 100.0);
@@ -97,10 +97,10 @@ fn explicit_euler_energy_grows_as_predicted() {
     let model = two_mass_spring(k, m1, m2, 1.0, 0.05);
     let mut s = State::new(&model);
     let e0 = s.total_energy(&model);
-    let mut sol = solver(&model, Integrator::ExplicitEuler);
+    let mut sol = solver(&model, Integrator::EXPLICIT_EULER);
     let steps = 2000;
     for _ in 0..steps {
-        sol.step(&model, &mut s, dt).unwrap();
+        sol.step(&model, &mut s, &Control::NONE, dt).unwrap();
     }
     let growth = s.total_energy(&model) / e0;
     let predicted = (1.0 + (omega * dt) as f64 * (omega * dt) as f64).powi(steps);
@@ -108,10 +108,10 @@ fn explicit_euler_energy_grows_as_predicted() {
     assert!((growth / predicted - 1.0).abs() < 0.02, "growth x{growth} vs predicted x{predicted}");
     // The symplectic scheme on the same system stays within 1 %.
     let mut s = State::new(&model);
-    let mut sol = solver(&model, Integrator::SymplecticEuler);
+    let mut sol = solver(&model, Integrator::SYMPLECTIC_EULER);
     let mut worst = 0.0f64;
     for _ in 0..steps {
-        sol.step(&model, &mut s, dt).unwrap();
+        sol.step(&model, &mut s, &Control::NONE, dt).unwrap();
         worst = worst.max((s.total_energy(&model) / e0 - 1.0).abs());
     }
     assert!(worst < 0.01, "symplectic Euler energy drift {worst}");
@@ -139,12 +139,12 @@ fn symplectic_euler_conserves_cloth_energy_over_ten_seconds() {
     let mut s = State::new(&model);
     let e0 = s.total_energy(&model);
     let scale = 0.2 * 9.81 * 1.0; // m g L: the energy the swing trades
-    let mut sol = solver(&model, Integrator::SymplecticEuler);
+    let mut sol = solver(&model, Integrator::SYMPLECTIC_EULER);
     let dt = 5e-4f32;
     let mut worst = 0.0f64;
     let mut max_ke = 0.0f64;
     while s.time < 10.0 {
-        sol.step(&model, &mut s, dt).unwrap();
+        sol.step(&model, &mut s, &Control::NONE, dt).unwrap();
         worst = worst.max((s.total_energy(&model) - e0).abs());
         max_ke = max_ke.max(s.kinetic_energy(&model));
     }

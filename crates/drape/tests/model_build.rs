@@ -1,7 +1,7 @@
 //! Building models: masses, stiffness rules, validation errors.
 
 mod common;
-use drape::topology::SpringKind;
+use drape::SpringKind;
 use drape::*;
 
 #[test]
@@ -16,7 +16,7 @@ fn lumped_masses_add_up_to_the_scene_mass() {
     let m = ModelBuilder::new().cloth(spec).build().unwrap();
     assert!((m.total_mass() - 0.25 * 3.0).abs() < 1e-5, "{}", m.total_mass());
     // Corner vertices of a grid touch one or two triangles, interior ones six.
-    assert!(m.mass[0] < m.mass[7 + 1]);
+    assert!(m.mass()[0] < m.mass()[7 + 1]);
 }
 
 #[test]
@@ -32,8 +32,8 @@ fn mesh_cloth_masses_follow_triangle_areas() {
     let m = ModelBuilder::new().cloth(spec).build().unwrap();
     let total = 2.0 * (0.5 + s3 / 4.0);
     assert!((m.total_mass() - total).abs() < 1e-5);
-    assert!((m.mass[0] - 2.0 * 0.5 / 3.0).abs() < 1e-6);
-    assert_eq!(m.springs.count(SpringKind::Bend), 0);
+    assert!((m.mass()[0] - 2.0 * 0.5 / 3.0).abs() < 1e-6);
+    assert_eq!(m.springs().count(SpringKind::Bend), 0);
 }
 
 /// Hangs a curtain (whole top row pinned) under gravity with heavy drag until
@@ -56,7 +56,7 @@ fn hanging_strain(nx: u32, ny: u32, stiffness: Stiffness, shear: Stiffness) -> f
     let mut sol = Solver::new(&model, SolverSettings::default());
     let dt = 2.5e-4 * 16.0 / nx.max(ny) as f32;
     while s.time < 0.6 {
-        sol.step(&model, &mut s, dt).unwrap();
+        sol.step(&model, &mut s, &Control::NONE, dt).unwrap();
     }
     assert!(s.kinetic_energy(&model) < 1e-8, "not settled: KE {}", s.kinetic_energy(&model));
     // Mean drop of the bottom row, relative to the rest height.

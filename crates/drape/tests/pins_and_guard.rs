@@ -24,19 +24,19 @@ fn pinned_vertices_stay_exactly_where_their_keyframes_say() {
         let mut s = State::new(&model);
         let mut sol = solver(&model, integ);
         let fixed = 7 * 8 + 3;
-        let fixed_rest = model.rest_positions[fixed];
+        let fixed_rest = model.rest_positions()[fixed];
         for _ in 0..150 {
-            sol.step(&model, &mut s, 1e-3).unwrap();
-            let g = &model.pins[0];
+            sol.step(&model, &mut s, &Control::NONE, 1e-3).unwrap();
+            let g = &model.pins()[0];
             let pose = g.pose(s.time);
             for &v in &g.vertices {
-                let want = g.target(model.rest_positions[v as usize], pose);
+                let want = g.target(model.rest_positions()[v as usize], pose);
                 assert_eq!(s.positions[v as usize], want, "{integ:?} vertex {v} at t = {}", s.time);
             }
             assert_eq!(s.positions[fixed], fixed_rest, "{integ:?}");
         }
         // After the last keyframe the group holds its final pose, and it did move.
-        assert!((s.positions[0] - model.rest_positions[0]).length() > 0.05);
+        assert!((s.positions[0] - model.rest_positions()[0]).length() > 0.05);
     }
 }
 
@@ -50,7 +50,7 @@ fn the_guard_stops_a_diverging_run_with_step_time_and_hint() {
     for integ in ALL_INTEGRATORS {
         let mut s = State::new(&model);
         let mut sol = solver(&model, integ);
-        let err = (0..1000).find_map(|_| sol.step(&model, &mut s, 0.01).err());
+        let err = (0..1000).find_map(|_| sol.step(&model, &mut s, &Control::NONE, 0.01).err());
         let Some(StepError::BlowUp { step, cause, hint, .. }) = err else { panic!("{integ:?}: no blow-up: {err:?}") };
         assert!(step < 1000);
         assert!(cause.contains("stretched") || cause.contains("non-finite"), "{cause}");
@@ -63,16 +63,16 @@ fn the_guard_stops_a_diverging_run_with_step_time_and_hint() {
 fn err_text(model: &Model, integ: Integrator) -> String {
     let mut s = State::new(model);
     let mut sol = solver(model, integ);
-    (0..1000).find_map(|_| sol.step(model, &mut s, 0.01).err()).map(|e| e.to_string()).unwrap_or_default()
+    (0..1000).find_map(|_| sol.step(model, &mut s, &Control::NONE, 0.01).err()).map(|e| e.to_string()).unwrap_or_default()
 }
 
 #[test]
 fn a_bad_time_step_is_refused() {
     let model = ModelBuilder::new().cloth(ClothSpec::grid(GridSpec::new(1.0, 1.0, 3, 3))).build().unwrap();
     let mut s = State::new(&model);
-    let mut sol = solver(&model, Integrator::SymplecticEuler);
+    let mut sol = solver(&model, Integrator::SYMPLECTIC_EULER);
     for dt in [0.0, -1.0, f32::NAN, f32::INFINITY] {
-        assert!(matches!(sol.step(&model, &mut s, dt), Err(StepError::InvalidTimeStep(_))));
+        assert!(matches!(sol.step(&model, &mut s, &Control::NONE, dt), Err(StepError::InvalidTimeStep(_))));
     }
     assert_eq!(s.step, 0);
 }

@@ -52,9 +52,9 @@ proptest! {
         kick(&mut state, &kicks);
         state.velocities.iter_mut().for_each(|v| v.y -= 3.0);
         let mut solver = Solver::new(&model, SolverSettings { integrator, ..SolverSettings::default() });
-        let c = &model.colliders[0];
+        let c = &model.colliders()[0];
         for _ in 0..80 {
-            let Ok(report) = solver.step(&model, &mut state, 1.0 / 1200.0) else { break };
+            let Ok(report) = solver.step(&model, &mut state, &Control::NONE, 1.0 / 1200.0) else { break };
             prop_assert_eq!(report.contacts.still_inside, 0);
             for (i, x) in state.positions.iter().enumerate() {
                 let depth = c.penetration(*x, state.time);

@@ -52,10 +52,10 @@ proptest! {
         let settings = SolverSettings { integrator, max_stretch, ..SolverSettings::default() };
         let mut solver = Solver::new(&model, settings);
         for _ in 0..12 {
-            match solver.frame(&model, &mut state, 1.0 / 30.0, substeps) {
+            match solver.frame(&model, &mut state, &Control::NONE, Clock::new(1.0 / 30.0, substeps)) {
                 Ok(_) => {
                     prop_assert!(all_finite(&state), "non-finite state accepted at t = {}", state.time);
-                    let (ratio, s) = model.springs.max_stretch(&state.positions);
+                    let (ratio, s) = model.springs().max_stretch(&state.positions);
                     prop_assert!(ratio <= max_stretch, "spring {} at {}x after an accepted frame (limit {})", s, ratio, max_stretch);
                 }
                 Err(e) => {

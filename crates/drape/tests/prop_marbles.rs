@@ -43,12 +43,12 @@ proptest! {
             .with_response(MarbleResponse::BackUp { max_iterations: iterations });
         let forces = ForceParams { gravity: Vec3::ZERO, ..ForceParams::default() };
         let model = ModelBuilder::new().cloth(lower).cloth(upper).forces(forces).self_collision(Some(marbles)).build().unwrap();
-        let joined: BTreeSet<(u32, u32)> = (0..model.springs.len()).map(|s| (model.springs.a[s].min(model.springs.b[s]), model.springs.a[s].max(model.springs.b[s]))).collect();
+        let joined: BTreeSet<(u32, u32)> = (0..model.springs().len()).map(|s| (model.springs().a[s].min(model.springs().b[s]), model.springs().a[s].max(model.springs().b[s]))).collect();
         let mut state = State::new(&model);
         kick(&mut state, &kicks);
         let mut solver = Solver::new(&model, SolverSettings { integrator, ..SolverSettings::default() });
         for _ in 0..60 {
-            let Ok(report) = solver.step(&model, &mut state, 1.0 / 600.0) else { break };
+            let Ok(report) = solver.step(&model, &mut state, &Control::NONE, 1.0 / 600.0) else { break };
             prop_assert_eq!(report.marbles.remaining_pairs, 0);
             let p = &state.positions;
             for i in 0..p.len() as u32 {

@@ -41,13 +41,13 @@ proptest! {
         kick(&mut state, &kicks);
         let mut solver = Solver::new(&model, SolverSettings { integrator, ..SolverSettings::default() });
         for _ in 0..40 {
-            if solver.step(&model, &mut state, 1.0 / 2400.0).is_err() {
+            if solver.step(&model, &mut state, &Control::NONE, 1.0 / 2400.0).is_err() {
                 break;
             }
-            for g in &model.pins {
+            for g in model.pins() {
                 let pose = g.pose(state.time);
                 for &v in &g.vertices {
-                    let target = g.target(model.rest_positions[v as usize], pose);
+                    let target = g.target(model.rest_positions()[v as usize], pose);
                     prop_assert_eq!(state.positions[v as usize], target, "vertex {} at t = {}", v, state.time);
                 }
             }

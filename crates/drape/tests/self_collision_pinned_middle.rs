@@ -24,7 +24,7 @@ fn run(model: &Model, mut each_step: impl FnMut(&State, &StepReport)) -> State {
     let mut solver = Solver::new(model, SolverSettings::default());
     let steps = (SECONDS / DT).round() as u32;
     for _ in 0..steps {
-        let report = solver.step(model, &mut state, DT).unwrap();
+        let report = solver.step(model, &mut state, &Control::NONE, DT).unwrap();
         each_step(&state, &report);
     }
     state
@@ -33,7 +33,7 @@ fn run(model: &Model, mut each_step: impl FnMut(&State, &StepReport)) -> State {
 #[test]
 fn marbles_keep_the_falling_cloth_from_passing_through_itself() {
     let with = pinned_middle(Some(MarbleSettings::default()));
-    let settings = with.self_collision.clone().unwrap();
+    let settings = with.self_collision().cloned().unwrap();
     let d = 2.0 * settings.radius_m();
     let (mut ws, mut pairs) = (sc::Workspace::default(), Vec::new());
     let (mut step, mut contacts, mut moved, mut passes, mut reverted) = (0u32, 0u64, 0u64, 0u32, 0u64);
@@ -53,11 +53,11 @@ fn marbles_keep_the_falling_cloth_from_passing_through_itself() {
         reverted += report.marbles.reverted as u64;
         step += 1;
     });
-    let crossings_with = count_self_intersections(&end.positions, &with.triangles);
+    let crossings_with = count_self_intersections(&end.positions, &with.triangles());
 
     let without = pinned_middle(None);
     let free = run(&without, |_, _| {});
-    let crossings_without = count_self_intersections(&free.positions, &without.triangles);
+    let crossings_without = count_self_intersections(&free.positions, &without.triangles());
     println!("pinned-middle {N}x{N}, {SECONDS} s: intersecting triangle pairs with marbles {crossings_with}, without {crossings_without}; contacts {contacts}, vertex moves {moved}, most passes in a step {passes}, vertices fully reverted {reverted}");
     // The marbles must actually have worked: the cloth touched itself.
     assert!(contacts > 0 && moved > 0, "no marble contact at all: the test would prove nothing");
@@ -85,7 +85,7 @@ fn drape_on_sphere(n: u32) -> Model {
 #[test]
 fn draping_over_a_sphere_still_works_with_marbles() {
     let model = drape_on_sphere(N);
-    let settings = model.self_collision.clone().unwrap();
+    let settings = model.self_collision().cloned().unwrap();
     let (mut ws, mut pairs) = (sc::Workspace::default(), Vec::new());
     let (mut touching, mut marble_contacts, mut worst_overlap_pairs) = (0u64, 0u64, 0usize);
     let end = run(&model, |state, report| {
@@ -96,7 +96,7 @@ fn draping_over_a_sphere_still_works_with_marbles() {
         worst_overlap_pairs = worst_overlap_pairs.max(pairs.len());
     });
     let inside = end.positions.iter().filter(|p| (**p - BALL).length() < 0.3 - 1e-4).count();
-    let crossings = count_self_intersections(&end.positions, &model.triangles);
+    let crossings = count_self_intersections(&end.positions, &model.triangles());
     println!("drape-on-sphere {N}x{N}: sphere contacts {touching}, marble contacts {marble_contacts}, most overlapping pairs after a step {worst_overlap_pairs}, intersections {crossings}");
     assert!(touching > 0, "the cloth never reached the sphere");
     assert!(marble_contacts > 0, "the draped sides never touched: marbles untested");
@@ -127,7 +127,7 @@ fn a_frictionless_drape_slid_off_the_sphere_and_the_test_checked_a_falling_cloth
         let end = run(&model, |state, _| {
             step += 1;
             if step % 100 == 0 {
-                let crossings = count_self_intersections(&state.positions, &model.triangles);
+                let crossings = count_self_intersections(&state.positions, &model.triangles());
                 assert_eq!(crossings, 0, "{n} x {n}, step {step}: {crossings} crossing triangle pairs");
             }
         });
@@ -155,7 +155,7 @@ fn marbles_give_identical_bits_with_one_and_two_threads() {
             let mut solver = Solver::new(&model, SolverSettings::default());
             let mut contacts = 0u64;
             for _ in 0..1000 {
-                contacts += solver.step(&model, &mut state, 2.5e-4).unwrap().marbles.overlapping_pairs as u64;
+                contacts += solver.step(&model, &mut state, &Control::NONE, 2.5e-4).unwrap().marbles.overlapping_pairs as u64;
             }
             (state, contacts)
         })
@@ -176,13 +176,13 @@ fn marbles_give_identical_bits_with_one_and_two_threads() {
 fn the_full_revert_after_the_pass_cap_leaves_no_overlap_in_a_folding_cloth() {
     use drape::self_collision::MarbleResponse;
     let model = pinned_middle(Some(MarbleSettings::default().with_response(MarbleResponse::BackUp { max_iterations: 1 })));
-    let settings = model.self_collision.clone().unwrap();
+    let settings = model.self_collision().cloned().unwrap();
     let (mut ws, mut pairs) = (sc::Workspace::default(), Vec::new());
     let mut state = State::new(&model);
     let mut solver = Solver::new(&model, SolverSettings::default());
     let mut reverted = 0u64;
     for step in 0..(1.5 / DT) as u32 {
-        let report = solver.step(&model, &mut state, DT).unwrap();
+        let report = solver.step(&model, &mut state, &Control::NONE, DT).unwrap();
         reverted += report.marbles.reverted as u64;
         sc::overlapping_pairs(&model, &settings, &state.positions, &mut ws, &mut pairs);
         assert!(pairs.is_empty(), "step {step}: {} overlapping pairs", pairs.len());

@@ -34,7 +34,7 @@ fn until_contact(model: &Model) -> (State, State, StepReport) {
     let mut solver = Solver::new(model, SolverSettings::default());
     for _ in 0..200 {
         let before = state.clone();
-        let report = solver.step(model, &mut state, DT).unwrap();
+        let report = solver.step(model, &mut state, &Control::NONE, DT).unwrap();
         if report.marbles.overlapping_pairs > 0 {
             return (before, state, report);
         }
@@ -68,7 +68,7 @@ fn back_up_with_zero_velocity_stops_the_sheets_at_two_radii() {
     let mut state = after.clone();
     let mut solver = Solver::new(&model, SolverSettings::default());
     for _ in 0..50 {
-        let r = solver.step(&model, &mut state, DT).unwrap();
+        let r = solver.step(&model, &mut state, &Control::NONE, DT).unwrap();
         assert_eq!(r.marbles.overlapping_pairs, 0);
     }
     assert_eq!(state.positions, after.positions);
@@ -118,7 +118,7 @@ fn a_pinned_vertex_is_never_moved_and_its_partner_takes_the_whole_correction() {
     for response in [MarbleResponse::default(), MarbleResponse::Separate { iterations: 4 }] {
         let model = sheets(response, VelocityResponse::Zero, 0.0, true);
         let (_, after, report) = until_contact(&model);
-        assert_eq!(after.positions[4], model.rest_positions[4], "{response:?}");
+        assert_eq!(after.positions[4], model.rest_positions()[4], "{response:?}");
         assert_eq!(report.marbles.remaining_pairs, 0, "{response:?}");
         assert!(gaps(&after)[4] >= 2.0 * R * (1.0 - 1e-4), "{response:?}: {}", gaps(&after)[4]);
     }
@@ -131,7 +131,7 @@ fn a_full_revert_cap_still_ends_without_overlap() {
     let (before, after, report) = until_contact(&model);
     assert_eq!(report.marbles.remaining_pairs, 0);
     assert_eq!(after.positions, before.positions);
-    let settings = model.self_collision.clone().unwrap();
+    let settings = model.self_collision().cloned().unwrap();
     let mut pairs = Vec::new();
     sc::overlapping_pairs(&model, &settings, &after.positions, &mut sc::Workspace::default(), &mut pairs);
     assert!(pairs.is_empty());

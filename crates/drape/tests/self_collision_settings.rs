@@ -19,11 +19,11 @@ fn field_of(e: ModelError) -> String {
 #[test]
 fn the_default_radius_is_seven_tenths_of_the_edge() {
     let m = build(vec![grid(11)], MarbleSettings::default()).unwrap();
-    let s = m.self_collision.as_ref().unwrap();
+    let s = m.self_collision().unwrap();
     assert!((s.radius_m() - 0.07).abs() < 1e-6, "{}", s.radius_m());
     assert_eq!(s.resolve_radius(&m), s.radius_m());
     let m = build(vec![grid(11)], MarbleSettings::default().with_radius(MarbleRadius::Absolute(0.03))).unwrap();
-    assert_eq!(m.self_collision.unwrap().radius_m(), 0.03);
+    assert_eq!(m.self_collision().unwrap().radius_m(), 0.03);
 }
 
 #[test]
@@ -73,25 +73,25 @@ fn spring_connected_pairs_are_never_reported_even_with_a_radius_beyond_the_edge(
     let n = 9;
     let s = MarbleSettings::default().with_radius(MarbleRadius::RelativeToEdge(1.05));
     let model = build(vec![grid(n)], s).unwrap();
-    let s = model.self_collision.clone().unwrap();
+    let s = model.self_collision().cloned().unwrap();
     let d = 2.0 * s.radius_m();
-    let raw = brute_force_pairs(&model.rest_positions, d, |_, _| true);
+    let raw = brute_force_pairs(&model.rest_positions(), d, |_, _| true);
     assert!(raw.len() > 300, "{} pairs within 2r", raw.len());
-    assert!(raw.iter().all(|&(a, b)| model.gather.connected(a, b)));
+    assert!(raw.iter().all(|&(a, b)| model.connected(a, b)));
     let (mut ws, mut pairs) = (sc::Workspace::default(), Vec::new());
-    sc::overlapping_pairs(&model, &s, &model.rest_positions, &mut ws, &mut pairs);
+    sc::overlapping_pairs(&model, &s, &model.rest_positions(), &mut ws, &mut pairs);
     assert!(pairs.is_empty(), "{pairs:?}");
     // Crumpled to 30 % of its size with a twist: now many pairs are close;
     // the reported ones are exactly the close pairs no spring joins.
     let crumpled: Vec<Vec3> = model
-        .rest_positions
+        .rest_positions()
         .iter()
         .enumerate()
         .map(|(i, p)| Vec3::new(p.x * 0.3, 0.05 * ((i * 7919) % 13) as f32 / 13.0, p.z * 0.3))
         .collect();
     sc::overlapping_pairs(&model, &s, &crumpled, &mut ws, &mut pairs);
     let raw = brute_force_pairs(&crumpled, d, |_, _| true);
-    let expect: Vec<_> = raw.iter().copied().filter(|&(a, b)| !model.gather.connected(a, b)).collect();
+    let expect: Vec<_> = raw.iter().copied().filter(|&(a, b)| !model.connected(a, b)).collect();
     assert!(expect.len() > 100 && expect.len() < raw.len());
     assert_eq!(pairs, expect);
 }
@@ -120,9 +120,9 @@ fn two_triangles() -> ClothSpec {
 #[test]
 fn meshes_exempt_pairs_close_at_rest_by_default_and_grids_do_not() {
     let model = build(vec![two_triangles()], MarbleSettings::default()).unwrap();
-    let s = model.self_collision.clone().unwrap();
+    let s = model.self_collision().cloned().unwrap();
     assert!(sc::is_exempt(&model, &s, 1, 3), "1 cm apart at rest, same mesh cloth");
-    assert!(!model.gather.connected(1, 3));
+    assert!(!model.connected(1, 3));
     assert!(!sc::is_exempt(&model, &s, 0, 4), "2 m apart at rest");
     // The springs-only rule on the same mesh starts with overlapping marbles: refused.
     let e = build(vec![two_triangles()], MarbleSettings::default().with_exemption(Exemption::Springs)).unwrap_err();
@@ -130,7 +130,7 @@ fn meshes_exempt_pairs_close_at_rest_by_default_and_grids_do_not() {
     assert!(e.to_string().contains("springs-and-rest-distance"), "{e}");
     // On a grid, auto means springs only: a knight's-move pair is not exempt.
     let model = build(vec![grid(9)], MarbleSettings::default()).unwrap();
-    let s = model.self_collision.clone().unwrap();
+    let s = model.self_collision().cloned().unwrap();
     assert!(!sc::is_exempt(&model, &s, 0, 9 + 2));
     assert!(sc::is_exempt(&model, &s, 0, 2), "bend spring");
 }

@@ -1,6 +1,5 @@
 //! The vectorised grid stencil gives exactly the bits of the general gather.
 
-use drape::forces::{compute_with, ForceScratch, SpringPath};
 use drape::*;
 
 fn perturbed(model: &Model, seed: u32) -> (Vec<Vec3>, Vec<Vec3>) {
@@ -12,8 +11,8 @@ fn perturbed(model: &Model, seed: u32) -> (Vec<Vec3>, Vec<Vec3>) {
         h ^= h << 5;
         (h as f32 / u32::MAX as f32) - 0.5
     };
-    let x = model.rest_positions.iter().map(|p| *p + 0.01 * Vec3::new(r(), r(), r())).collect();
-    let v = model.rest_positions.iter().map(|_| Vec3::new(r(), r(), r())).collect();
+    let x = model.rest_positions().iter().map(|p| *p + 0.01 * Vec3::new(r(), r(), r())).collect();
+    let v = model.rest_positions().iter().map(|_| Vec3::new(r(), r(), r())).collect();
     (x, v)
 }
 
@@ -30,12 +29,10 @@ fn grid_stencil_matches_the_gather_bit_for_bit() {
         spec.pins = vec![PinSpec::fixed(PinSelector::Corners(vec![Corner::I0J0]))];
         let mesh = ClothSpec::mesh(vec![Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::ONE], vec![[0, 1, 2], [1, 3, 2]]);
         let model = ModelBuilder::new().cloth(mesh).cloth(spec.clone()).cloth(spec).build().unwrap();
-        assert_eq!(model.grid_stencils.len(), 2, "{nx}x{ny}: both grids get a stencil");
+        assert_eq!(drape::testing::stencil_count(&model), 2, "{nx}x{ny}: both grids get a stencil");
         let (x, v) = perturbed(&model, nx * 1000 + ny);
         let n = model.vertex_count();
-        let (mut a, mut b) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
-        compute_with(&model, &x, &v, &mut ForceScratch::default(), &mut a, SpringPath::Auto);
-        compute_with(&model, &x, &v, &mut ForceScratch::default(), &mut b, SpringPath::GatherOnly);
+        let (a, b) = (drape::testing::forces(&model, &x, &v, false), drape::testing::forces(&model, &x, &v, true));
         assert!(a.iter().any(|f| f.length() > 1.0), "springs should be loaded");
         for i in 0..n {
             assert_eq!(a[i].to_array().map(f32::to_bits), b[i].to_array().map(f32::to_bits), "{nx}x{ny}, {threads} threads: vertex {i}: {} vs {}", a[i], b[i]);
@@ -55,22 +52,21 @@ fn fused_symplectic_step_matches_the_reference_update() {
     let mut state = State::new(&model);
     state.positions = x.clone();
     state.velocities = v.clone();
-    for p in &model.pins {
+    for p in model.pins() {
         for &i in &p.vertices {
             state.velocities[i as usize] = Vec3::ZERO;
         }
     }
     let (x, v) = (state.positions.clone(), state.velocities.clone());
     let dt = 1e-4;
-    let mut f = vec![Vec3::ZERO; model.vertex_count()];
-    compute_with(&model, &x, &v, &mut ForceScratch::default(), &mut f, SpringPath::GatherOnly);
+    let f = drape::testing::forces(&model, &x, &v, true);
     let mut sol = Solver::new(&model, SolverSettings::default());
-    sol.step(&model, &mut state, dt).unwrap();
+    sol.step(&model, &mut state, &Control::NONE, dt).unwrap();
     for i in 0..model.vertex_count() {
         if model.is_pinned(i) {
             continue;
         }
-        let vn = v[i] + (f[i] * model.inv_mass[i]) * dt;
+        let vn = v[i] + (f[i] * model.inv_mass()[i]) * dt;
         let xn = x[i] + vn * dt;
         assert_eq!(state.velocities[i], vn, "vertex {i}");
         assert_eq!(state.positions[i], xn, "vertex {i}");
@@ -93,13 +89,12 @@ fn fused_step_with_collisions_matches_integrate_then_respond() {
         let (x, v) = (state.positions.clone(), state.velocities.clone());
         let dt = 1e-2;
         let mut sol = Solver::new(&model, SolverSettings::default());
-        let report = sol.step(&model, &mut state, dt).unwrap();
+        let report = sol.step(&model, &mut state, &Control::NONE, dt).unwrap();
         assert!(report.contacts.contacts > 10, "{response:?}: the step should hit the ball and the ground");
-        let mut f = vec![Vec3::ZERO; model.vertex_count()];
-        compute_with(&model, &x, &v, &mut ForceScratch::default(), &mut f, SpringPath::GatherOnly);
+        let f = drape::testing::forces(&model, &x, &v, true);
         let mut reference = State::new(&model);
         for i in 0..model.vertex_count() {
-            let vn = v[i] + (f[i] * model.inv_mass[i]) * dt;
+            let vn = v[i] + (f[i] * model.inv_mass()[i]) * dt;
             reference.velocities[i] = if model.is_pinned(i) { Vec3::ZERO } else { vn };
             reference.positions[i] = if model.is_pinned(i) { x[i] } else { x[i] + vn * dt };
         }
@@ -136,13 +131,12 @@ fn fused_step_with_one_fixed_sphere_matches_integrate_then_respond() {
             let settings = SolverSettings { collision_passes: passes, ..SolverSettings::default() };
             let (x, v) = (state.positions.clone(), state.velocities.clone());
             let mut sol = Solver::new(&model, settings);
-            let Ok(report) = sol.step(&model, &mut state, dt) else { panic!("{response:?}: the step should not fail") };
+            let Ok(report) = sol.step(&model, &mut state, &Control::NONE, dt) else { panic!("{response:?}: the step should not fail") };
             assert!(report.contacts.contacts > 200, "{response:?}, {passes} passes: most of the cloth should be inside the ball, {:?}", report.contacts);
-            let mut f = vec![Vec3::ZERO; n];
-            compute_with(&model, &x, &v, &mut ForceScratch::default(), &mut f, SpringPath::GatherOnly);
+            let f = drape::testing::forces(&model, &x, &v, true);
             let mut reference = State::new(&model);
             for i in 0..n {
-                let vn = v[i] + (f[i] * model.inv_mass[i]) * dt;
+                let vn = v[i] + (f[i] * model.inv_mass()[i]) * dt;
                 reference.velocities[i] = if model.is_pinned(i) { Vec3::ZERO } else { vn };
                 reference.positions[i] = if model.is_pinned(i) { x[i] } else { x[i] + vn * dt };
             }

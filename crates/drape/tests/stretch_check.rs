@@ -17,7 +17,7 @@ fn the_quick_stretch_test_agrees_with_the_spring_by_spring_search() {
         .cloth(ClothSpec::grid(other))
         .build()
         .unwrap();
-    assert_eq!(model.grid_stencils.len(), 2, "two cloths take the stencil's path");
+    assert_eq!(drape::testing::stencil_count(&model), 2, "two cloths take the stencil's path");
     let limit = 1.5;
     let n = model.vertex_count();
     let mut seed = 0x2545_f491_u64;
@@ -27,7 +27,7 @@ fn the_quick_stretch_test_agrees_with_the_spring_by_spring_search() {
     };
     let (mut over, mut fine) = (0, 0);
     for trial in 0..400 {
-        let mut x = model.rest_positions.clone();
+        let mut x = model.rest_positions().to_vec();
         // Every vertex nudged a little; a few moved far, sometimes to NaN or infinity.
         for (i, p) in x.iter_mut().enumerate() {
             *p += Vec3::splat(((i * 7 + trial) % 11) as f32 * 1e-4);
@@ -41,8 +41,8 @@ fn the_quick_stretch_test_agrees_with_the_spring_by_spring_search() {
         if trial % 37 == 0 {
             x[next() % n].y = [f32::NAN, f32::INFINITY][trial % 2];
         }
-        let quick = model.any_overstretched(&x, limit);
-        let exact = model.springs.first_overstretched(&x, limit).is_some();
+        let quick = drape::testing::any_overstretched(&model, &x, limit);
+        let exact = drape::testing::first_overstretched(&model, &x, limit).is_some();
         assert_eq!(quick, exact, "trial {trial}");
         if exact { over += 1 } else { fine += 1 }
     }

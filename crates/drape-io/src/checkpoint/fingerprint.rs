@@ -55,18 +55,18 @@ pub fn fingerprint(scene: &Scene) -> u64 {
     let m = &scene.model;
     let mut h = Fnv::new();
     h.write(&(m.vertex_count() as u64).to_le_bytes());
-    h.f32s(m.rest_positions.iter().chain(&m.initial_velocities).flat_map(|v| v.to_array()));
-    h.u32s(m.triangles.iter().flatten().copied());
-    h.f32s(m.mass.iter().chain(&m.inv_mass).copied());
-    let s = &m.springs;
+    h.f32s(m.rest_positions().iter().chain(m.initial_velocities()).flat_map(|v| v.to_array()));
+    h.u32s(m.triangles().iter().flatten().copied());
+    h.f32s(m.mass().iter().chain(m.inv_mass()).copied());
+    let s = &m.springs();
     h.u32s(s.a.iter().chain(&s.b).copied());
     h.f32s(s.rest.iter().chain(&s.stiffness).chain(&s.damping).copied());
     h.write(&s.kind.iter().map(|k| *k as u8).collect::<Vec<u8>>());
     // Writing into the hash cannot fail.
-    let _ = write!(h, "{:?}{:?}{:?}{:?}{:?}", m.pins, m.forces, m.cloths, m.self_collision, scene.solver);
+    let _ = write!(h, "{:?}{:?}{:?}{:?}{:?}", m.pins(), m.forces(), m.cloths(), m.self_collision(), scene.solver);
     // The frame count is not part of it: a resumed run may go further.
     let _ = write!(h, "{}/{}", scene.timing.fps, scene.timing.substeps);
-    for c in &m.colliders {
+    for c in m.colliders() {
         let _ = write!(h, "{}{:?}{:?}{}", c.name(), c.motion(), c.response(), c.thickness());
         match c.shape() {
             drape::collide::Shape::Mesh(mesh) => {

@@ -80,11 +80,11 @@ pub struct Layout {
 impl Layout {
     pub fn of(model: &Model) -> Layout {
         let cloths = model
-            .cloths
+            .cloths()
             .iter()
             .map(|c| {
                 let base = c.vertices.start;
-                let tris = &model.triangles[c.triangles.start as usize..c.triangles.end as usize];
+                let tris = &model.triangles()[c.triangles.start as usize..c.triangles.end as usize];
                 ClothLayout {
                     name: c.name.clone(),
                     vertices: c.vertices.start as usize..c.vertices.end as usize,

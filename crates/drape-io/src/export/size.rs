@@ -67,7 +67,7 @@ mod tests {
     /// Writes `frames + 1` frames of a wavy 20 × 20 grid (long numbers everywhere).
     fn written_bytes(format: Format, frames: usize) -> u64 {
         let n = 20u32;
-        let triangles = drape::topology::grid_triangles(n, n);
+        let triangles = drape::model::grid_triangles(n, n);
         let layout = Layout { cloths: vec![super::super::ClothLayout { name: "c".into(), vertices: 0..(n * n) as usize, triangles }] };
         let dir = std::env::temp_dir().join(format!("drape-io-size-{}-{}", std::process::id(), format.name()));
         let mut out = OutputDir::prepare(&dir).unwrap();

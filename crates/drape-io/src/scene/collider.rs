@@ -26,25 +26,18 @@ pub fn collider(c: &ColliderSection, i: usize, files: &dyn SceneFiles, warnings:
     let motion = motion(c, &p)?;
     let response = match (c.response.unwrap_or_default(), c.mu) {
         (ResponseName::Friction, None) => return Err(field(&p, "`response = \"friction\"` needs the friction coefficient `mu`")),
-        (ResponseName::Friction, Some(mu)) if mu.is_nan() || mu < 0.0 => {
-            return Err(field(format!("{p}.mu"), format!("expected a non-negative friction coefficient, got {mu}")));
-        }
+        // The core checks μ (and names `collider[i].mu`).
         (ResponseName::Friction, Some(mu)) => Response::Friction(mu),
-        (r, Some(_)) => return Err(field(format!("{p}.mu"), format!("`mu` only applies to `response = \"friction\"`, not `{}`", response_name(r)))),
         (ResponseName::Stick, None) => Response::Stick,
         (ResponseName::Slide, None) => Response::Slide,
+        (r, Some(_)) => {
+            let name = if r == ResponseName::Stick { Response::Stick } else { Response::Slide }.name();
+            return Err(field(format!("{p}.mu"), format!("`mu` only applies to `response = \"friction\"`, not `{name}`")));
+        }
     };
     let name = c.name.clone().unwrap_or_else(|| format!("{}{i}", shape.kind_name()));
     // Range errors of the core name `collider[i].radius` and the like: the keys of this section.
     Collider::new(name, shape, motion, response, c.thickness.unwrap_or(0.0), &p).map_err(|e| field(e.field(), super::model_error_message(&e)))
-}
-
-fn response_name(r: ResponseName) -> &'static str {
-    match r {
-        ResponseName::Stick => "stick",
-        ResponseName::Slide => "slide",
-        ResponseName::Friction => "friction",
-    }
 }
 
 fn shape(c: &ColliderSection, p: &str, files: &dyn SceneFiles, warnings: &mut Vec<String>) -> Result<Shape, Failure> {

@@ -61,7 +61,7 @@ mesh = "tetra.obj"
 "#,
     )
     .unwrap();
-    let c = &s.model.colliders;
+    let c = &s.model.colliders();
     assert_eq!(c.len(), 6);
     assert_eq!((c[0].name(), c[1].name(), c[2].name()), ("sphere0", "floor", "box2"));
     assert_eq!(*c[0].shape(), Shape::Sphere { radius: 0.3 });
@@ -78,7 +78,7 @@ mesh = "tetra.obj"
     assert!((c[3].pose_at(0.5).translation - Vec3::new(0.0, 0.5, 0.0)).length() < 1e-6);
     assert_eq!(*c[4].shape(), Shape::Capsule { radius: 0.1, half_height: 0.2 });
     assert_eq!(c[5].shape().kind_name(), "mesh");
-    assert!(s.model.self_collision.is_none());
+    assert!(s.model.self_collision().is_none());
 }
 
 #[test]
@@ -89,6 +89,8 @@ fn collider_errors_name_the_key() {
     assert!(e.starts_with("s.toml:5:16: collider[0].half_extents: expected three positive half extents"), "{e}");
     let e = error("[[collider]]\nshape = \"sphere\"\nradius = 1\nresponse = \"friction\"\nmu = -0.1\n");
     assert_eq!(e, "s.toml:7:6: collider[0].mu: expected a non-negative friction coefficient, got -0.1");
+    let e = error("[[collider]]\nshape = \"sphere\"\nradius = 1\nresponse = \"friction\"\nmu = inf\n");
+    assert_eq!(e, "s.toml:7:6: collider[0].mu: expected a finite number, got inf", "an infinite μ is refused, at the scene's key");
     let e = error("[[collider]]\nshape = \"sphere\"\nradius = 1\nresponse = \"friction\"\n");
     assert!(e.starts_with("s.toml:3:1: collider[0]: `response = \"friction\"` needs the friction coefficient `mu`"), "{e}");
     let e = error("[[collider]]\nshape = \"sphere\"\nradius = 1\nmu = 0.3\n");
@@ -117,12 +119,12 @@ fn collider_errors_name_the_key() {
 #[test]
 fn collider_meshes_split_at_their_edges_are_repaired_with_warnings() {
     let s = load("[[collider]]\nshape = \"mesh\"\nmesh = \"split.obj\"\n").unwrap();
-    let Shape::Mesh(m) = s.model.colliders[0].shape() else { panic!("a mesh collider") };
+    let Shape::Mesh(m) = s.model.colliders()[0].shape() else { panic!("a mesh collider") };
     let whole = load("[[collider]]\nshape = \"mesh\"\nmesh = \"tetra.obj\"\n").unwrap();
-    let Shape::Mesh(w) = whole.model.colliders[0].shape() else { panic!("a mesh collider") };
+    let Shape::Mesh(w) = whole.model.colliders()[0].shape() else { panic!("a mesh collider") };
     assert_eq!(m.bounds(), w.bounds());
     for p in [Vec3::new(0.1, 0.1, 0.1), Vec3::new(0.5, 0.5, 0.5), Vec3::new(-0.2, 0.3, 0.1)] {
-        let (a, b) = (s.model.colliders[0].project(p, 0.0), whole.model.colliders[0].project(p, 0.0));
+        let (a, b) = (s.model.colliders()[0].project(p, 0.0), whole.model.colliders()[0].project(p, 0.0));
         assert_eq!((a.inside, a.point), (b.inside, b.point), "at {p}");
     }
     assert_eq!(s.warnings.len(), 2, "{:?}", s.warnings);
@@ -144,18 +146,18 @@ fn collider_mesh_errors_name_the_file() {
 #[test]
 fn self_collision_settings_are_read_with_core_defaults() {
     let s = load("[self_collision]\n").unwrap();
-    let m = s.model.self_collision.unwrap();
+    let m = s.model.self_collision().unwrap();
     assert_eq!((m.radius, m.exemption, m.response, m.velocity), (MarbleRadius::default(), Exemption::Auto, MarbleResponse::default(), VelocityResponse::Zero));
     let s = load("[self_collision]\nradius = 0.05\nexemption = \"springs\"\nresponse = \"separate\"\niterations = 3\nvelocity = \"bounce\"\nrestitution = 0.5\n").unwrap();
-    let m = s.model.self_collision.unwrap();
+    let m = s.model.self_collision().unwrap();
     assert_eq!(m.radius, MarbleRadius::Absolute(0.05));
     assert!((m.radius_m() - 0.05).abs() < 1e-7);
     assert_eq!((m.exemption, m.response), (Exemption::Springs, MarbleResponse::Separate { iterations: 3 }));
     assert_eq!(m.velocity, VelocityResponse::Bounce { restitution: 0.5 });
     let s = load("[self_collision]\nradius_factor = 0.7\nmax_iterations = 5\n").unwrap();
-    let m = s.model.self_collision.unwrap();
+    let m = s.model.self_collision().unwrap();
     assert_eq!((m.radius, m.response), (MarbleRadius::RelativeToEdge(0.7), MarbleResponse::BackUp { max_iterations: 5 }));
-    assert!(load("[self_collision]\nenabled = false\n").unwrap().model.self_collision.is_none());
+    assert!(load("[self_collision]\nenabled = false\n").unwrap().model.self_collision().is_none());
 }
 
 #[test]

@@ -44,9 +44,9 @@ impl Timing {
     pub fn frame_dt(&self) -> f32 {
         1.0 / self.fps
     }
-    /// Duration of a solver step [s].
-    pub fn dt(&self) -> f32 {
-        self.frame_dt() / self.substeps as f32
+    /// The frames of `1/fps` seconds in `substeps` steps, as the solver takes them.
+    pub fn clock(&self) -> drape::Clock {
+        drape::Clock::new(self.frame_dt(), self.substeps)
     }
 }
 
@@ -114,7 +114,7 @@ fn simulation(s: &SimulationSection) -> Result<(SolverSettings, Timing), Failure
     let mut solver = SolverSettings::default();
     if let Some(name) = &s.integrator {
         solver.integrator = Integrator::parse(name)
-            .ok_or_else(|| field("simulation.integrator", format!("expected one of {}, got `{name}`", Integrator::NAMES)))?;
+            .ok_or_else(|| field("simulation.integrator", format!("expected one of {}, got `{name}`", Integrator::names())))?;
     }
     if let Some(x) = s.max_stretch {
         if x.is_nan() || x <= 1.0 {
@@ -141,7 +141,7 @@ fn simulation(s: &SimulationSection) -> Result<(SolverSettings, Timing), Failure
         }
         t.substeps = n;
     }
-    let dt = t.dt();
+    let dt = t.clock().step_dt();
     if !(dt.is_finite() && dt > 0.0) {
         let path = if s.substeps.is_some() { "simulation.substeps" } else { "simulation.fps" };
         return Err(field(path, format!("expected fps and substeps that give a positive, finite time step 1/(fps × substeps), got {dt} s")));

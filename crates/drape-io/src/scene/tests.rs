@@ -27,9 +27,9 @@ fn defaults_come_from_the_core_and_the_grid_is_centred() {
     let s = load(GRID).unwrap();
     assert_eq!(s.timing, Timing { fps: 30.0, substeps: 80, frames: 90 });
     assert_eq!(s.solver, drape::SolverSettings::default());
-    assert_eq!(s.model.forces, drape::ForceParams::default());
+    assert_eq!(*s.model.forces(), drape::ForceParams::default());
     assert_eq!(s.format, Format::Obj);
-    let sum: Vec3 = s.model.rest_positions.iter().sum();
+    let sum: Vec3 = s.model.rest_positions().iter().sum();
     assert!((sum / 15.0).length() < 1e-6, "centred on the origin");
     // Default density 0.2 kg/m² over 2 m².
     assert!((s.model.total_mass() - 0.4).abs() < 1e-5);
@@ -69,18 +69,18 @@ dir = "somewhere"
 "#;
     let s = load(text).unwrap();
     assert_eq!(s.description, "all of it");
-    assert_eq!(s.solver.integrator, drape::Integrator::Rk4);
+    assert_eq!(s.solver.integrator, drape::Integrator::RK4);
     assert_eq!((s.solver.max_stretch, s.solver.collision_passes), (3.0, 2));
     assert_eq!(s.timing, Timing { fps: 24.0, substeps: 10, frames: 7 });
-    assert_eq!(s.model.forces.gravity, Vec3::new(0.0, 0.0, -9.8));
-    assert_eq!((s.model.forces.drag, s.model.forces.aero_coefficient, s.model.forces.air_density), (0.5, 1.1, 1.0));
-    assert_eq!(s.model.cloths[0].name, "sheet");
+    assert_eq!(s.model.forces().gravity, Vec3::new(0.0, 0.0, -9.8));
+    assert_eq!((s.model.forces().drag, s.model.forces().aero_coefficient, s.model.forces().air_density), (0.5, 1.1, 1.0));
+    assert_eq!(s.model.cloths()[0].name, "sheet");
     assert!((s.model.total_mass() - 2.0).abs() < 1e-5);
     // Per-spring stiffness is used as given for every structural spring.
-    let k: Vec<f32> = (0..s.model.springs.len()).filter(|&i| s.model.springs.kind[i] == drape::topology::SpringKind::Structural).map(|i| s.model.springs.stiffness[i]).collect();
+    let k: Vec<f32> = (0..s.model.springs().len()).filter(|&i| s.model.springs().kind[i] == drape::SpringKind::Structural).map(|i| s.model.springs().stiffness[i]).collect();
     assert!(k.iter().all(|&k| k == 100.0), "{k:?}");
-    assert_eq!(s.model.initial_velocities[1], Vec3::Y);
-    let PinMotion::Keyframes { keyframes, pivot } = &s.model.pins[0].motion else { panic!("keyframed") };
+    assert_eq!(s.model.initial_velocities()[1], Vec3::Y);
+    let PinMotion::Keyframes { keyframes, pivot } = &s.model.pins()[0].motion else { panic!("keyframed") };
     assert_eq!(*pivot, Some(Vec3::ZERO));
     // 90 degrees about +Y, written as a rotation vector in degrees.
     assert!(keyframes[1].rotation.angle_between(Quat::from_rotation_y(std::f32::consts::FRAC_PI_2)) < 1e-5);
@@ -165,9 +165,9 @@ fn descriptions_are_read_without_validation() {
 fn cloth_meshes_are_repaired_with_warnings_and_pins_follow_the_repair() {
     let s = load("[[cloth]]\nmesh = \"seam.obj\"\n[[cloth.pin]]\nvertices = [3, 5]\n").unwrap();
     assert_eq!(s.model.vertex_count(), 4, "duplicates merged, the stray vertex dropped");
-    assert_eq!(s.model.triangles, vec![[0, 1, 2], [0, 2, 3]]);
+    assert_eq!(s.model.triangles(), vec![[0, 1, 2], [0, 2, 3]]);
     // File vertex 3 is a copy of vertex 0, file vertex 5 is the repaired mesh's vertex 3.
-    assert_eq!(s.model.pins[0].vertices, vec![0, 3]);
+    assert_eq!(s.model.pins()[0].vertices, vec![0, 3]);
     assert_eq!(s.warnings.len(), 3, "{:?}", s.warnings);
     assert_eq!(s.warnings[0], "seam.obj (built in):4: merged 2 vertices into an earlier vertex at exactly the same place (first: vertex 4 = vertex 1) (the mesh of cloth[0].mesh)");
     assert!(s.warnings[1].starts_with("seam.obj (built in):10: dropped 1 triangles of zero area"), "{}", s.warnings[1]);
@@ -187,7 +187,7 @@ fn the_scene_source_is_kept_and_loads_the_same_model_again() {
     assert_eq!(s.source.files, vec![("seam.obj".to_string(), SEAM.to_string()), ("quad.obj".to_string(), QUAD.to_string())]);
     let again = s.source.plan("stored").unwrap().build().unwrap();
     assert_eq!(again.source, s.source, "loading from a stored source keeps it as it was");
-    assert_eq!((again.model.rest_positions, again.model.triangles), (s.model.rest_positions, s.model.triangles));
+    assert_eq!((again.model.rest_positions(), again.model.triangles()), (s.model.rest_positions(), s.model.triangles()));
 }
 
 #[test]
@@ -197,7 +197,7 @@ fn the_plan_knows_the_size_before_building() {
     assert_eq!(p.size.triangles, 2 * 6999 * 6999 + 2);
     let g = plan_scene("s", "s.toml", "[[cloth]]\ngrid = { width = 1.0, height = 1.0, nx = 5, ny = 3 }\n", &FILES).unwrap();
     let built = g.clone().build().unwrap();
-    assert_eq!(g.size.springs, built.model.springs.len() as u64, "exact for grids");
+    assert_eq!(g.size.springs, built.model.springs().len() as u64, "exact for grids");
 }
 
 #[test]

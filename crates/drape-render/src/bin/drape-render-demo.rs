@@ -49,7 +49,7 @@ fn parse() -> Result<Args, String> {
 fn still_scene(model: &drape::Model, positions: &[drape::Vec3], aspect: f32) -> Camera {
     let mut b = Bounds::EMPTY;
     b.include_points(positions);
-    for c in &model.colliders {
+    for c in model.colliders() {
         b.include_collider(c.shape(), &c.pose_at(0.0));
     }
     Camera::framing(&b, aspect)
@@ -103,11 +103,11 @@ fn run(a: Args) -> Result<(), RenderError> {
             let mut frames = vec![(state.time, state.positions.clone())];
             let mut bounds = Bounds::EMPTY;
             bounds.include_points(&state.positions);
-            for c in &model.colliders {
+            for c in model.colliders() {
                 bounds.include_collider(c.shape(), &c.pose_at(0.0));
             }
             for _ in 1..a.frames.unwrap_or(90) {
-                solver.frame(&model, &mut state, 1.0 / 30.0, 80).map_err(|e| RenderError::Scene(e.to_string()))?;
+                solver.frame(&model, &mut state, &drape::Control::NONE, drape::Clock::new(1.0 / 30.0, 80)).map_err(|e| RenderError::Scene(e.to_string()))?;
                 bounds.include_points(&state.positions);
                 frames.push((state.time, state.positions.clone()));
             }
@@ -141,7 +141,7 @@ fn run(a: Args) -> Result<(), RenderError> {
                     r.render(&scene)?;
                 }
                 let ms = t.elapsed().as_secs_f64() * 1000.0 / frames as f64;
-                println!("{w}x{h} msaa {msaa} shadows {shadows}: {ms:.1} ms per frame (render + read back, {} triangles, {frames} frames) on {}", model.triangles.len(), r.adapter_name());
+                println!("{w}x{h} msaa {msaa} shadows {shadows}: {ms:.1} ms per frame (render + read back, {} triangles, {frames} frames) on {}", model.triangles().len(), r.adapter_name());
             }
             Ok(())
         }

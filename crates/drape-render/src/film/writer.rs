@@ -22,7 +22,7 @@ pub fn run_bounds(model: &Model, frames: &[Frame]) -> Bounds {
     let mut b = Bounds::EMPTY;
     for f in frames {
         b.include_points(&f.positions);
-        for c in &model.colliders {
+        for c in model.colliders() {
             b.include_collider(c.shape(), &c.pose_at(f.time));
         }
     }

@@ -49,9 +49,9 @@ impl<'a> SceneView<'a> {
     pub fn of_model(model: &'a Model, positions: &'a [Vec3], time: f64, camera: Camera) -> SceneView<'a> {
         SceneView {
             positions,
-            triangles: &model.triangles,
-            cloths: model.cloths.iter().map(|c| c.triangles.clone()).collect(),
-            colliders: model.colliders.iter().map(|c| ColliderView { shape: c.shape(), pose: c.pose_at(time) }).collect(),
+            triangles: &model.triangles(),
+            cloths: model.cloths().iter().map(|c| c.triangles.clone()).collect(),
+            colliders: model.colliders().iter().map(|c| ColliderView { shape: c.shape(), pose: c.pose_at(time) }).collect(),
             camera,
             options: RenderOptions::default(),
             stage: None,

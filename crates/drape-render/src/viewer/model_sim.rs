@@ -3,9 +3,8 @@
 use super::simulation::{Controls, FrameStats, Grab, Simulation};
 use crate::error::RenderError;
 use crate::scene::{Camera, SceneView};
-use drape::collide::{Collider, Response};
 use drape::self_collision::MarbleSettings;
-use drape::{Model, Solver, SolverSettings, State};
+use drape::{Clock, Control, MarbleControl, Model, Solver, SolverSettings, State};
 
 /// A grabbed vertex moves at most this many mean edge lengths per step
 /// towards the mouse, so a fast pull cannot stretch a spring past the solver's
@@ -17,13 +16,13 @@ pub struct ModelSimulation {
     settings: SolverSettings,
     solver: Solver,
     state: State,
-    frame_dt: f32,
-    substeps: u32,
-    /// The model's own colliders and marble settings, restored by the toggles.
-    own_colliders: Vec<Collider>,
+    clock: Clock,
+    /// Marble settings for the toggle: the model's, or the defaults.
     marbles: MarbleSettings,
     controls: Controls,
-    grab: Option<(Grab, f32)>,
+    /// The run-time inputs the toggles and the grab set; the model stays as built.
+    control: Control,
+    grab: Option<Grab>,
     max_grab_step: f32,
 }
 
@@ -43,21 +42,20 @@ impl ModelSimulation {
         if substeps == 0 {
             return Err(RenderError::Scene("substeps per frame must be at least 1".into()));
         }
-        let marbles = match &model.self_collision {
+        let marbles = match model.self_collision() {
             Some(s) => s.clone(),
             None => MarbleSettings::default().validated(&model).map_err(|e| RenderError::Scene(e.to_string()))?,
         };
-        let controls = Controls { self_collision: model.self_collision.is_some(), response: None };
+        let controls = Controls { self_collision: model.self_collision().is_some(), response: None };
         let max_grab_step = model.mean_edge_length().max(1e-4) * GRAB_EDGES_PER_STEP;
         Ok(ModelSimulation {
             solver: Solver::new(&model, settings),
             state: State::new(&model),
-            own_colliders: model.colliders.clone(),
             settings,
-            frame_dt,
-            substeps,
+            clock: Clock::new(frame_dt, substeps),
             marbles,
             controls,
+            control: Control::NONE,
             grab: None,
             max_grab_step,
             model,
@@ -70,17 +68,19 @@ impl ModelSimulation {
     pub fn state(&self) -> &State {
         &self.state
     }
+    /// The run-time inputs the next step gets.
+    pub fn control(&self) -> &Control {
+        &self.control
+    }
 
-    /// Moves the grabbed vertex one step towards its target.
-    fn pull(&mut self, dt: f32) {
-        let Some((g, _)) = self.grab else { return };
-        let v = g.vertex as usize;
-        let x = self.state.positions[v];
-        let d = g.target - x;
-        let step = d.clamp_length_max(self.max_grab_step);
-        // The vertex is kinematic while held (inverse mass 0): the integrator
-        // carries it along this velocity and no force pushes it back.
-        self.state.velocities[v] = step / dt;
+    /// Where the grabbed vertex is at the end of the next step: one step
+    /// towards the mouse. It is kinematic while held (the control holds it).
+    fn pull(&mut self) {
+        self.control.held.clear();
+        let Some(g) = self.grab else { return };
+        let x = self.state.positions[g.vertex as usize];
+        let step = (g.target - x).clamp_length_max(self.max_grab_step);
+        self.control.held.push((g.vertex, x + step));
     }
 }
 
@@ -90,16 +90,16 @@ impl Simulation for ModelSimulation {
     }
 
     fn advance(&mut self) -> Result<FrameStats, String> {
-        let dt = self.frame_dt / self.substeps as f32;
+        let dt = self.clock.step_dt();
         let mut stats = FrameStats::default();
-        for _ in 0..self.substeps {
-            self.pull(dt);
-            let r = self.solver.step(&self.model, &mut self.state, dt).map_err(|e| e.to_string())?;
+        for _ in 0..self.clock.substeps() {
+            self.pull();
+            let r = self.solver.step(&self.model, &mut self.state, &self.control, dt).map_err(|e| e.to_string())?;
             stats.steps += 1;
             stats.contacts = r.contacts.contacts;
             stats.marble_overlaps = stats.marble_overlaps.max(r.marbles.overlapping_pairs);
         }
-        if let Some((g, _)) = self.grab {
+        if let Some(g) = self.grab {
             self.state.velocities[g.vertex as usize] = glam::Vec3::ZERO;
         }
         stats.time = self.state.time;
@@ -109,26 +109,22 @@ impl Simulation for ModelSimulation {
     fn reset(&mut self) {
         self.state = State::new(&self.model);
         self.solver = Solver::new(&self.model, self.settings);
-        if let Some((g, _)) = self.grab {
+        if let Some(g) = self.grab {
             self.state.velocities[g.vertex as usize] = glam::Vec3::ZERO;
         }
     }
 
     fn set_grab(&mut self, grab: Option<Grab>) {
-        // Give the previous vertex its mass back.
-        if let Some((old, inv_mass)) = self.grab.take() {
-            self.model.inv_mass[old.vertex as usize] = inv_mass;
+        // The released vertex is free again, at rest.
+        if let Some(old) = self.grab.take() {
             self.state.velocities[old.vertex as usize] = glam::Vec3::ZERO;
         }
-        if let Some(g) = grab.filter(|g| self.can_grab(g.vertex)) {
-            let v = g.vertex as usize;
-            self.grab = Some((g, self.model.inv_mass[v]));
-            self.model.inv_mass[v] = 0.0;
-        }
+        self.control.held.clear();
+        self.grab = grab.filter(|g| self.can_grab(g.vertex));
     }
 
     fn can_grab(&self, v: u32) -> bool {
-        (v as usize) < self.model.vertex_count() && !self.model.is_pinned(v as usize) || self.grab.is_some_and(|(g, _)| g.vertex == v)
+        (v as usize) < self.model.vertex_count() && !self.model.is_pinned(v as usize) || self.grab.is_some_and(|g| g.vertex == v)
     }
 
     fn controls(&self) -> Controls {
@@ -136,21 +132,12 @@ impl Simulation for ModelSimulation {
     }
 
     fn set_controls(&mut self, c: Controls) -> Result<(), String> {
-        self.model.self_collision = c.self_collision.then(|| self.marbles.clone());
-        self.model.colliders = match c.response {
-            None => self.own_colliders.clone(),
-            Some(r) => self
-                .own_colliders
-                .iter()
-                .enumerate()
-                .map(|(i, col)| with_response(col, r, i))
-                .collect::<Result<_, _>>()?,
-        };
+        self.control.marbles = if c.self_collision { MarbleControl::On(self.marbles.clone()) } else { MarbleControl::Off };
+        if let Some(r) = c.response {
+            r.validated("response").map_err(|e| e.to_string())?;
+        }
+        self.control.response = c.response;
         self.controls = c;
         Ok(())
     }
-}
-
-fn with_response(c: &Collider, r: Response, i: usize) -> Result<Collider, String> {
-    Collider::new(c.name(), c.shape().clone(), c.motion().clone(), r, c.thickness(), &format!("collider[{i}]")).map_err(|e| e.to_string())
 }

@@ -1,6 +1,7 @@
 //! A collider's poses at the two ends of one step, and the maps between them.
 
 use super::collider::Collider;
+use super::pose::Pose;
 use glam::{Quat, Vec3};
 
 /// Precomputed once per collider per step.
@@ -39,7 +40,11 @@ impl Default for Frame {
 
 impl Frame {
     pub fn new(c: &Collider, t0: f64, t1: f64) -> Frame {
-        let (a, b) = (c.pose_at(t0), c.pose_at(t1));
+        Frame::from_poses(c.pose_at(t0), c.pose_at(t1), t0, t1)
+    }
+
+    /// A collider at pose `a` at time `t0` and `b` at `t1` [s].
+    pub fn from_poses(a: Pose, b: Pose, t0: f64, t1: f64) -> Frame {
         Frame {
             rot0: a.rotation,
             inv_rot0: a.rotation.inverse(),

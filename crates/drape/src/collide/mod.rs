@@ -27,7 +27,7 @@ mod sphere_block;
 pub use collider::Collider;
 pub use mesh::MeshShape;
 pub use pose::{ColliderMotion, Pose, PoseKeyframe};
-pub(crate) use respond::StepContacts;
+pub(crate) use respond::ContactQuery;
 pub use response::Response;
 pub use shape::{Projection, Shape};
 
@@ -63,18 +63,26 @@ impl ContactStats {
     }
 }
 
-/// Applies every collider's response to the end-of-step state.
-///
-/// `start` holds the positions at the start of the step (time `t0` [s]);
-/// `state` the integrated ones at `t1`. Each free vertex (pinned ones are
-/// never moved) is tested against every collider in the collider's frame at
-/// `t1`, in model order, for up to `passes` sweeps (a vertex pushed from one
+/// Applies the response of every collider in force (`query`) to the free
+/// vertices (`inv_mass` ≠ 0) of the end-of-step `state`; `start` holds the
+/// positions at the start of the step. Each free vertex is tested against
+/// every collider in the collider's frame at the end of the step, in model
+/// order, for up to the query's number of sweeps (a vertex pushed from one
 /// collider into another is resolved by the next sweep). `contacts` and
 /// `max_penetration` describe the first sweep, before any response;
 /// `still_inside` counts vertices left deeper than a rounding tolerance
 /// after the last. Deterministic, allocation-free for up to 16 colliders.
+pub(crate) fn respond_with(query: &ContactQuery, inv_mass: &[f32], start: &[Vec3], state: &mut State) -> ContactStats {
+    respond::respond(query, inv_mass, start, state)
+}
+
+/// [`respond_with`] the model's colliders as described, posed at `t0` and
+/// `t1` [s], with `passes` sweeps: the easy model applied to any state.
 pub fn respond(model: &Model, start: &[Vec3], state: &mut State, t0: f64, t1: f64, passes: u32) -> ContactStats {
-    respond::respond(model, start, state, t0, t1, passes)
+    match ContactQuery::new(model, &crate::Control::NONE, t0, t1, passes) {
+        Some(q) => respond_with(&q, &model.inv_mass, start, state),
+        None => ContactStats::default(),
+    }
 }
 
 pub(crate) fn invalid(field: String, message: impl Into<String>) -> ModelError {

@@ -9,6 +9,7 @@ use super::response::Response;
 use super::shape::{Projection, Shape};
 use super::sphere_block::SphereBlock;
 use super::ContactStats;
+use crate::control::Control;
 use crate::model::Model;
 use crate::state::State;
 use glam::Vec3;
@@ -17,12 +18,24 @@ use glam::Vec3;
 /// small heap allocation per step.
 const STACK_FRAMES: usize = 16;
 
-/// The colliders of one step, posed at its two ends: what the response of
-/// any vertex needs. Built once per step, shared by all threads.
-pub(crate) struct StepContacts<'m> {
-    colliders: &'m [Collider],
-    stack: [Frame; STACK_FRAMES],
-    heap: Vec<Frame>,
+/// One collider in force for a step: the description, its poses at the two
+/// ends of the step, and the response it answers with.
+#[derive(Debug, Clone, Copy)]
+struct Active<'m> {
+    collider: &'m Collider,
+    frame: Frame,
+    response: Response,
+}
+
+/// The cloth–object collisions of one step, as the integrators see them: the
+/// colliders in force, posed at the step's two ends. Three queries —
+/// [`Self::candidates`] for a block of end positions, [`Self::resolve_block`]
+/// and [`Self::resolve`] — are all an integrator needs to resolve contacts as
+/// it goes. Built once per step, shared by all threads.
+pub(crate) struct ContactQuery<'m> {
+    stack: [Option<Active<'m>>; STACK_FRAMES],
+    heap: Vec<Active<'m>>,
+    len: usize,
     /// World-space bounding ball (centre, (radius + thickness)²) of each
     /// collider at t1; `None` for unbounded ones (planes). Only the first
     /// STACK_FRAMES colliders are pre-tested; with more, every lane is a candidate.
@@ -33,46 +46,59 @@ pub(crate) struct StepContacts<'m> {
     sphere: Option<SphereBlock>,
 }
 
-impl<'m> StepContacts<'m> {
-    /// `None` when the model has no colliders.
-    pub fn new(model: &'m Model, t0: f64, t1: f64, passes: u32) -> Option<StepContacts<'m>> {
-        let colliders = &model.colliders[..];
-        if colliders.is_empty() {
+impl<'m> ContactQuery<'m> {
+    /// The model's colliders between `t0` and `t1` [s] as `control` leaves
+    /// them, with `passes` response sweeps per vertex; `None` when none is in force.
+    pub fn new(model: &'m Model, control: &Control, t0: f64, t1: f64, passes: u32) -> Option<ContactQuery<'m>> {
+        let active = model.colliders.iter().enumerate().filter_map(|(i, c)| {
+            let ctl = control.collider(i);
+            let frame = match ctl.poses {
+                Some((a, b)) => Frame::from_poses(a, b, t0, t1),
+                None => Frame::new(c, t0, t1),
+            };
+            ctl.enabled.then(|| Active { collider: c, frame, response: control.response.unwrap_or(c.response()) })
+        });
+        let mut q = ContactQuery { stack: [None; STACK_FRAMES], heap: Vec::new(), len: 0, bounds: [None; STACK_FRAMES], passes: passes.max(1), sphere: None };
+        for a in active {
+            if q.len < STACK_FRAMES {
+                q.stack[q.len] = Some(a);
+            } else {
+                if q.heap.is_empty() {
+                    q.heap = q.stack.iter().flatten().copied().collect();
+                }
+                q.heap.push(a);
+            }
+            q.len += 1;
+        }
+        if q.len == 0 {
             return None;
         }
-        let mut sc = StepContacts { colliders, stack: [Frame::default(); STACK_FRAMES], heap: Vec::new(), bounds: [None; STACK_FRAMES], passes: passes.max(1), sphere: None };
-        if colliders.len() <= STACK_FRAMES {
-            for (f, c) in sc.stack.iter_mut().zip(colliders) {
-                *f = Frame::new(c, t0, t1);
-            }
-        } else {
-            sc.heap = colliders.iter().map(|c| Frame::new(c, t0, t1)).collect();
+        for (k, a) in q.stack.iter().flatten().enumerate() {
+            let c = a.collider;
+            q.bounds[k] = c.shape().bounding_ball().map(|(centre, r)| (a.frame.world(centre), (r + c.thickness()).powi(2)));
         }
-        for (k, (c, f)) in colliders.iter().zip(sc.stack).enumerate().take(STACK_FRAMES) {
-            sc.bounds[k] = c.shape().bounding_ball().map(|(centre, r)| (f.world(centre), (r + c.thickness()).powi(2)));
-        }
-        if let [c] = colliders
-            && let Shape::Sphere { radius } = c.shape()
-            && let Some(centre) = sc.stack[0].fixed_translation()
+        if let [Some(a), None, ..] = q.stack
+            && let Shape::Sphere { radius } = a.collider.shape()
+            && let Some(centre) = a.frame.fixed_translation()
         {
-            sc.sphere = Some(SphereBlock { centre: centre.to_array(), radius: *radius, thickness: c.thickness(), response: c.response() });
+            q.sphere = Some(SphereBlock { centre: centre.to_array(), radius: *radius, thickness: a.collider.thickness(), response: a.response });
         }
-        Some(sc)
+        Some(q)
     }
 
-    fn frames(&self) -> &[Frame] {
-        if self.colliders.len() <= STACK_FRAMES { &self.stack[..self.colliders.len()] } else { &self.heap }
+    fn active(&self) -> &[Option<Active<'m>>] {
+        &self.stack[..self.len.min(STACK_FRAMES)]
     }
 
     /// Bit l set when lane l of the block of end-of-step positions `x` may be
     /// in contact with some collider (inside its bounding ball).
     #[inline(always)]
-    pub(crate) fn candidates(&self, isa: impl crate::simd::Isa, x: [&[f32; LANES]; 3]) -> u32 {
-        if self.colliders.len() > STACK_FRAMES {
+    pub fn candidates(&self, isa: impl crate::simd::Isa, x: [&[f32; LANES]; 3]) -> u32 {
+        if self.len > STACK_FRAMES {
             return u32::MAX;
         }
         let mut mask = 0u32;
-        for b in &self.bounds[..self.colliders.len()] {
+        for b in &self.bounds[..self.len] {
             let Some((c, reach2)) = *b else { return u32::MAX };
             mask |= isa.mask_within(x[0], x[1], x[2], c.to_array(), reach2);
         }
@@ -100,17 +126,20 @@ impl<'m> StepContacts<'m> {
     /// Resolves one free vertex: start-of-step position `s`, end-of-step `x`, `v`.
     #[inline]
     pub fn resolve(&self, s: Vec3, x: &mut Vec3, v: &mut Vec3, stats: &mut ContactStats) {
-        resolve_vertex(self.colliders, self.frames(), self.passes, s, x, v, stats);
+        if self.len > STACK_FRAMES {
+            resolve_vertex(&self.heap, self.passes, s, x, v, stats);
+        } else {
+            resolve_vertex_opt(self.active(), self.passes, s, x, v, stats);
+        }
     }
 }
 
-/// Lanes of the blocks [`StepContacts::candidates`] tests.
-pub(crate) const LANES: usize = crate::forces::stencil::LANES;
+/// Lanes of the blocks [`ContactQuery::candidates`] tests.
+pub(crate) const LANES: usize = crate::forces::LANES;
 
 /// See [`super::respond`].
-pub fn respond(model: &Model, start: &[Vec3], state: &mut State, t0: f64, t1: f64, passes: u32) -> ContactStats {
+pub fn respond(query: &ContactQuery, inv_mass: &[f32], start: &[Vec3], state: &mut State) -> ContactStats {
     let mut stats = ContactStats::default();
-    let Some(contacts) = StepContacts::new(model, t0, t1, passes) else { return stats };
     // Vertices are independent: chunks in parallel, their statistics combined
     // in chunk order (sums and maxima, so the totals do not depend on threads).
     let n = state.positions.len();
@@ -119,10 +148,10 @@ pub fn respond(model: &Model, start: &[Vec3], state: &mut State, t0: f64, t1: f6
     let chunks = n.div_ceil(chunk);
     crate::parallel::for_each_chunk2_with(&mut state.positions, &mut state.velocities, chunk, &mut parts[..chunks], |k, xs, vs, part| {
         let first = k * chunk;
-        let vertices = xs.iter_mut().zip(vs.iter_mut()).zip(&start[first..]).zip(&model.inv_mass[first..]);
+        let vertices = xs.iter_mut().zip(vs.iter_mut()).zip(&start[first..]).zip(&inv_mass[first..]);
         for (((x, v), &s), &w) in vertices {
             if w != 0.0 {
-                contacts.resolve(s, x, v, part);
+                query.resolve(s, x, v, part);
             }
         }
     });
@@ -137,13 +166,25 @@ const MAX_CHUNKS: usize = 64;
 /// ...of at least this many vertices.
 const MIN_CHUNK: usize = 1024;
 
-/// Up to `passes` sweeps over the colliders for one free vertex.
+/// [`resolve_vertex`] over the stack's entries, all `Some`.
 #[inline]
-fn resolve_vertex(cs: &[Collider], frames: &[Frame], passes: u32, s: Vec3, x: &mut Vec3, v: &mut Vec3, stats: &mut ContactStats) {
+fn resolve_vertex_opt(active: &[Option<Active>], passes: u32, s: Vec3, x: &mut Vec3, v: &mut Vec3, stats: &mut ContactStats) {
+    resolve_in(active.iter().flatten(), passes, s, x, v, stats)
+}
+
+#[inline]
+fn resolve_vertex(active: &[Active], passes: u32, s: Vec3, x: &mut Vec3, v: &mut Vec3, stats: &mut ContactStats) {
+    resolve_in(active.iter(), passes, s, x, v, stats)
+}
+
+/// Up to `passes` sweeps over the colliders in force for one free vertex.
+#[inline]
+fn resolve_in<'a, 'm: 'a>(active: impl Iterator<Item = &'a Active<'m>> + Clone, passes: u32, s: Vec3, x: &mut Vec3, v: &mut Vec3, stats: &mut ContactStats) {
     let mut touched = false;
     for pass in 0..passes {
         let mut hit = false;
-        for (c, f) in cs.iter().zip(frames) {
+        for a in active.clone() {
+            let (c, f) = (a.collider, &a.frame);
             // Once moved, rounding-level depths are not contacts any more.
             let threshold = if pass == 0 { 0.0 } else { rounding(*x) };
             let Some((proj, depth)) = contact(c, f, *x, threshold) else { continue };
@@ -152,7 +193,7 @@ fn resolve_vertex(cs: &[Collider], frames: &[Frame], passes: u32, s: Vec3, x: &m
                 touched = true;
                 stats.max_penetration = stats.max_penetration.max(depth);
             }
-            apply(c, f, &proj, depth, s, x, v);
+            apply(a, &proj, depth, s, x, v);
         }
         if !hit {
             stats.contacts += touched as u32;
@@ -161,7 +202,7 @@ fn resolve_vertex(cs: &[Collider], frames: &[Frame], passes: u32, s: Vec3, x: &m
     }
     stats.contacts += touched as u32;
     let tolerance = rounding(*x);
-    if cs.iter().zip(frames).any(|(c, f)| contact(c, f, *x, tolerance).is_some()) {
+    if active.clone().any(|a| contact(a.collider, &a.frame, *x, tolerance).is_some()) {
         stats.still_inside += 1;
     }
 }
@@ -185,11 +226,12 @@ fn rounding(x: Vec3) -> f32 {
     2.0 * f32::EPSILON * (1.0 + x.abs().max_element())
 }
 
-/// Moves one vertex out of one collider and sets its velocity.
-fn apply(c: &Collider, f: &Frame, proj: &Projection, depth: f32, s: Vec3, x: &mut Vec3, v: &mut Vec3) {
+/// Moves one vertex out of one collider with its response and sets its velocity.
+fn apply(a: &Active, proj: &Projection, depth: f32, s: Vec3, x: &mut Vec3, v: &mut Vec3) {
+    let (c, f, response) = (a.collider, &a.frame, a.response);
     let n = f.rotate(proj.normal);
     let surface = f.world(proj.point) + n * c.thickness();
-    match c.response() {
+    match response {
         Response::Stick => {
             let carried = f.carry(s);
             let target = if contact(c, f, carried, rounding(carried)).is_some() { surface } else { carried };

@@ -22,17 +22,6 @@ pub enum Response {
 }
 
 impl Response {
-    pub const NAMES: &'static str = "stick, slide, friction";
-
-    /// The friction coefficient: 0 for `Slide`, ∞ for `Stick`.
-    pub fn mu(self) -> f32 {
-        match self {
-            Response::Stick => f32::INFINITY,
-            Response::Slide => 0.0,
-            Response::Friction(mu) => mu,
-        }
-    }
-
     pub fn name(self) -> &'static str {
         match self {
             Response::Stick => "stick",
@@ -41,10 +30,12 @@ impl Response {
         }
     }
 
-    pub(crate) fn validated(self, field: &str) -> Result<Response, ModelError> {
+    /// Checks μ (finite, ≥ 0; an error names `{field}.mu`) and turns
+    /// `Friction(0)` into `Slide`.
+    pub fn validated(self, field: &str) -> Result<Response, ModelError> {
         if let Response::Friction(mu) = self {
             if !(mu.is_finite() && mu >= 0.0) {
-                return Err(invalid(format!("{field}.friction"), format!("expected a non-negative friction coefficient, got {mu}")));
+                return Err(invalid(format!("{field}.mu"), format!("expected a non-negative friction coefficient, got {mu}")));
             }
             if mu == 0.0 {
                 return Ok(Response::Slide);

@@ -11,7 +11,7 @@
 
 use super::ContactStats;
 use super::response::Response;
-use crate::forces::stencil::{LANES, Lane};
+use crate::forces::{LANES, Lane};
 
 /// One unmoving, unrotated sphere and how vertices inside it respond.
 #[derive(Debug, Clone, Copy)]
@@ -191,7 +191,7 @@ fn contact_velocity(v: [f32; 3], n: [f32; 3], keep: f32) -> [f32; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::collide::{Collider, ColliderMotion, Pose, Shape, StepContacts};
+    use crate::collide::{Collider, ColliderMotion, ContactQuery, Pose, Shape};
     use crate::{ClothSpec, GridSpec, ModelBuilder};
     use glam::Vec3;
 
@@ -223,7 +223,7 @@ mod tests {
             for passes in [1, 4] {
                 let ball = Collider::new("ball", Shape::Sphere { radius: r }, ColliderMotion::Static(Pose::at(centre)), response, 0.01, "c").unwrap();
                 let model = ModelBuilder::new().cloth(ClothSpec::grid(GridSpec::new(1.0, 1.0, 4, 4))).collider(ball).build().unwrap();
-                let contacts = StepContacts::new(&model, 0.0, 0.01, passes).unwrap();
+                let contacts = ContactQuery::new(&model, &crate::Control::NONE, 0.0, 0.01, passes).unwrap();
                 assert!(contacts.sphere_block().is_some(), "one fixed sphere takes the block path");
                 let (s, x0, v0) = block(centre, r);
                 let (mut x, mut v) = (x0, v0);

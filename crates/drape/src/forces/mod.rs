@@ -3,30 +3,43 @@
 //!
 //! Spring forces are gathered per vertex in a fixed order. Grid cloths go
 //! through the vectorised, banded [`stencil`], other meshes through the
-//! general [`springs::gather`]; both give the same bits. What becomes of a
-//! vertex's total force is up to a [`Store`]: write it out, or advance the
-//! vertex right away (the fused symplectic Euler step).
+//! general [`gather`]; both give the same bits. The two layouts are derived
+//! from the model by [`ForceLayout`]; each integrator owns a [`Forces`] (the
+//! layout and the evaluation's scratch). What becomes of a vertex's total
+//! force is up to a [`Sink`]: write it out ([`ForceSink`]), or advance the
+//! vertex right away (the fused symplectic Euler step brings its own).
 
 mod aero;
 mod banding;
-pub mod spring_law;
-pub mod springs;
-pub mod stencil;
-mod store;
+mod gather;
+mod grid_stencil;
+mod layout;
+mod sink;
+mod stencil;
 
-use crate::collide::{ContactStats, StepContacts};
-
-use crate::model::{GridStencil, Model};
+use crate::collide::ContactStats;
+use crate::model::Model;
 use crate::parallel;
-use glam::Vec3;
-use std::ops::Range;
 use banding::Banding;
-use stencil::{BandScratch, LANES, Lane};
-pub(crate) use store::{ForceStore, Store, SymplecticStore};
+use glam::Vec3;
+use grid_stencil::GridStencil;
+use std::ops::Range;
+use stencil::BandScratch;
+pub(crate) use layout::ForceLayout;
+pub(crate) use sink::{ForceSink, Sink};
+pub(crate) use stencil::{LANES, Lane};
+
+/// A force evaluator: the model's springs in the kernels' layouts, and the
+/// evaluation's scratch. Each integrator owns one.
+#[derive(Debug, Clone)]
+pub(crate) struct Forces {
+    layout: ForceLayout,
+    scratch: ForceScratch,
+}
 
 /// Scratch buffers of the force evaluation.
 #[derive(Debug, Clone, Default)]
-pub struct ForceScratch {
+struct ForceScratch {
     triangle_force: Vec<Vec3>,
     /// Per grid cloth: its cut into bands and one buffer set per band.
     grids: Vec<GridScratch>,
@@ -42,54 +55,66 @@ struct GridScratch {
 /// Vertices per parallel work item of the general gather.
 const CHUNK: usize = 2048;
 
-/// How the spring forces are evaluated; `Auto` uses the stencil where it applies.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum SpringPath {
-    #[default]
-    Auto,
-    /// The general gather for every vertex (the stencil's oracle).
-    GatherOnly,
+impl Forces {
+    pub fn new(model: &Model) -> Forces {
+        Forces::with_layout(ForceLayout::new(model))
+    }
+
+    pub fn with_layout(layout: ForceLayout) -> Forces {
+        Forces { layout, scratch: ForceScratch::default() }
+    }
+
+    pub fn layout(&self) -> &ForceLayout {
+        &self.layout
+    }
+
+    /// Writes the total force [N] on each vertex at `at` into `out`.
+    pub fn compute(&mut self, model: &Model, at: Inputs, out: &mut [Vec3]) {
+        // `()` is zero-sized: this vector allocates nothing.
+        let mut none = vec![(); out.len()];
+        self.run(model, at, &ForceSink, out, &mut none);
+    }
+
+    /// Hands each vertex's total force at `at` to `sink`, which writes the
+    /// outputs `a` and `b` (one entry per vertex).
+    pub fn run<S: Sink>(&mut self, model: &Model, at: Inputs, sink: &S, a: &mut [S::A], b: &mut [S::B]) -> Tally {
+        run(model, at, &self.layout, &mut self.scratch, sink, a, b)
+    }
 }
 
-/// Writes the total force [N] on each vertex into `out`.
-pub fn compute(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScratch, out: &mut [Vec3]) {
-    compute_with(model, x, v, scratch, out, SpringPath::Auto)
+#[cfg(test)]
+impl Forces {
+    /// Cuts the (only) grid cloth of `ny` rows into bands starting at `starts`
+    /// (ending with `ny`) for the next evaluation.
+    pub fn cut_bands(&mut self, ny: usize, starts: &[usize]) {
+        self.scratch.grids.resize_with(1, Default::default);
+        let b = &mut self.scratch.grids[0].banding;
+        b.fit(ny, starts.len() - 1);
+        b.set(starts.to_vec());
+    }
 }
 
-/// [`compute`] with a choice of spring path.
-pub fn compute_with(model: &Model, x: &[Vec3], v: &[Vec3], scratch: &mut ForceScratch, out: &mut [Vec3], path: SpringPath) {
-    // `()` is zero-sized: this vector allocates nothing.
-    let mut none = vec![(); out.len()];
-    run(model, x, v, None, scratch, path, &ForceStore, out, &mut none);
-}
-
-/// One fused symplectic Euler step: each vertex's new position and velocity
-/// [m, m/s] go to `x_out`, `v_out` as soon as its force is known, after the
-/// cloth–object response of `contacts` (the colliders posed for this step).
-/// Also checks the new values are finite and, given `max_stretch`, that no
-/// spring of `x` is longer than that many times its rest length.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn symplectic_step(
-    model: &Model,
-    x: &[Vec3],
-    v: &[Vec3],
-    dt: f32,
-    max_stretch: Option<f32>,
-    contacts: Option<&StepContacts>,
-    scratch: &mut ForceScratch,
-    x_out: &mut [Vec3],
-    v_out: &mut [Vec3],
-) -> Tally {
-    let store = SymplecticStore { dt, inv_mass: &model.inv_mass, contacts };
-    run(model, x, v, max_stretch.map(|m| m * m), scratch, SpringPath::Auto, &store, x_out, v_out)
+/// What a force evaluation reads besides the model.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Inputs<'a> {
+    /// Positions [m].
+    pub x: &'a [Vec3],
+    /// Velocities [m/s].
+    pub v: &'a [Vec3],
+    /// Inverse masses [1/kg] handed to the sink: the model's, 0 for the
+    /// vertices a [`crate::Control`] holds.
+    pub inv_mass: &'a [f32],
+    /// (Stretch limit)², when the springs of `x` are to be checked on the
+    /// way: a spring with l² > this · l₀² is reported as overstretched.
+    pub stretch2: Option<f32>,
 }
 
 /// What a force evaluation found besides the forces, gathered over its work items.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub(crate) struct Tally {
-    /// Cloth–object contacts of the fused step.
+    /// Cloth–object contacts of a fused step.
     pub contacts: ContactStats,
-    /// Some new position or velocity of the fused step is NaN or infinite.
+    /// Some new position or velocity of a fused step is NaN or infinite.
     pub non_finite: bool,
     /// Some spring of the *input* positions is longer than the stretch limit
     /// (or its length is not finite).
@@ -97,7 +122,7 @@ pub(crate) struct Tally {
 }
 
 impl Tally {
-    fn add(&mut self, o: &Tally) {
+    pub fn add(&mut self, o: &Tally) {
         self.contacts.add(&o.contacts);
         self.non_finite |= o.non_finite;
         self.overstretched |= o.overstretched;
@@ -109,9 +134,8 @@ pub(crate) struct Context<'a> {
     pub model: &'a Model,
     pub x: &'a [Vec3],
     pub v: &'a [Vec3],
+    pub inv_mass: &'a [f32],
     triangle_force: Option<&'a [Vec3]>,
-    /// (Stretch limit)², when springs are to be checked: a spring with
-    /// l² > this · l₀² is reported as overstretched.
     pub stretch2: Option<f32>,
 }
 
@@ -161,17 +185,18 @@ impl Context<'_> {
     }
 }
 
-#[allow(clippy::too_many_arguments)]
-fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], stretch2: Option<f32>, scratch: &mut ForceScratch, path: SpringPath, store: &S, a: &mut [S::A], b: &mut [S::B]) -> Tally {
+fn run<S: Sink>(model: &Model, at: Inputs, layout: &ForceLayout, scratch: &mut ForceScratch, sink: &S, a: &mut [S::A], b: &mut [S::B]) -> Tally {
+    let Inputs { x, v, inv_mass, stretch2 } = at;
     let fp = &model.forces;
     let aero = fp.aero_coefficient > 0.0 && fp.air_density > 0.0;
     if aero {
         scratch.triangle_force.resize(model.triangles.len(), Vec3::ZERO);
         aero::triangle_forces(model, x, v, &mut scratch.triangle_force);
     }
-    let stencils: &[GridStencil] = if path == SpringPath::Auto { &model.grid_stencils } else { &[] };
+    let stencils = layout.stencils();
     scratch.grids.resize_with(stencils.len(), GridScratch::default);
-    let ctx = Context { model, x, v, triangle_force: if aero { Some(&scratch.triangle_force) } else { None }, stretch2 };
+    let ctx = Context { model, x, v, inv_mass, triangle_force: if aero { Some(&scratch.triangle_force) } else { None }, stretch2 };
+    let g = layout.gather();
     // Vertices in order: each grid cloth banded, everything between gathered.
     let (mut a, mut b) = (a, b);
     let mut next = 0usize;
@@ -180,31 +205,26 @@ fn run<S: Store>(model: &Model, x: &[Vec3], v: &[Vec3], stretch2: Option<f32>, s
         let (base, n) = (st.base as usize, (st.nx * st.ny) as usize);
         let (ga, ra) = std::mem::take(&mut a).split_at_mut(base - next);
         let (gb, rb) = std::mem::take(&mut b).split_at_mut(base - next);
-        stats.add(&gather_range(&ctx, store, ga, gb, next));
+        stats.add(&gather_range(&ctx, g, sink, ga, gb, next));
         let (ca, ra) = ra.split_at_mut(n);
         let (cb, rb) = rb.split_at_mut(n);
-        stats.add(&banded(&ctx, st, grid, store, ca, cb));
+        stats.add(&banded(&ctx, st, grid, sink, ca, cb));
         (a, b, next) = (ra, rb, base + n);
     }
-    stats.add(&gather_range(&ctx, store, a, b, next));
+    stats.add(&gather_range(&ctx, g, sink, a, b, next));
     stats
 }
 
 /// The stencil over the bands of grid `st`, one per thread, in parallel,
 /// with outputs `ca`, `cb`; then the cut moves toward equal band times.
-fn banded<S: Store>(ctx: &Context, st: &GridStencil, grid: &mut GridScratch, store: &S, ca: &mut [S::A], cb: &mut [S::B]) -> Tally {
+fn banded<S: Sink>(ctx: &Context, st: &GridStencil, grid: &mut GridScratch, sink: &S, ca: &mut [S::A], cb: &mut [S::B]) -> Tally {
     let (base, nx, ny) = (st.base as usize, st.nx as usize, st.ny as usize);
     grid.banding.fit(ny, parallel::threads());
     let banding = &grid.banding;
     grid.bands.resize_with(banding.len(), BandScratch::default);
     let timed = banding.len() > 1;
     // The bands' outputs, cut unevenly: one item per thread, listed anew at
-    // every step (two small allocations). Splitting by recursive
-    // `rayon::join` with no list, or reusing the times' buffer, once
-    // measured 13–17 % slower on two threads with the same kernel code;
-    // that was most likely the false sharing between neighbouring
-    // `BandScratch`es found later (see its doc), which moves with the heap's
-    // layout. The list is cheap, so it stays.
+    // every step (two small allocations).
     let mut items = Vec::with_capacity(banding.len());
     let (mut ra, mut rb) = (ca, cb);
     for (k, sc) in grid.bands.iter_mut().enumerate() {
@@ -217,7 +237,7 @@ fn banded<S: Store>(ctx: &Context, st: &GridStencil, grid: &mut GridScratch, sto
     parallel::for_each_item(&mut items, |_, (rows, oa, ob, sc)| {
         let clock = timed.then(std::time::Instant::now);
         let start = base + rows.start * nx;
-        stencil::band(ctx, st, rows.clone(), sc, store, (&mut **oa, &mut **ob, start));
+        stencil::band(ctx, st, rows.clone(), sc, sink, (&mut **oa, &mut **ob, start));
         sc.nanos = clock.map_or(0.0, |c| c.elapsed().as_nanos() as f32);
     });
     let mut stats = Tally::default();
@@ -232,27 +252,27 @@ fn banded<S: Store>(ctx: &Context, st: &GridStencil, grid: &mut GridScratch, sto
 
 crate::simd::multiversion! {
     /// The gather for the vertices from `first` whose outputs are `ca`, `cb`.
-    fn gather_chunk<S: Store>(ctx: &Context, store: &S, first: usize, ca: &mut [S::A], cb: &mut [S::B], acc: &mut Tally) => gather_chunk_body
+    fn gather_chunk<S: Sink>(ctx: &Context, g: &gather::SpringGather, sink: &S, first: usize, ca: &mut [S::A], cb: &mut [S::B], acc: &mut Tally) => gather_chunk_body
 }
 
 #[inline(always)]
-fn gather_chunk_body<I: crate::simd::Isa, S: Store>(_: I, ctx: &Context, store: &S, first: usize, ca: &mut [S::A], cb: &mut [S::B], acc: &mut Tally) {
+fn gather_chunk_body<I: crate::simd::Isa, S: Sink>(_: I, ctx: &Context, g: &gather::SpringGather, sink: &S, first: usize, ca: &mut [S::A], cb: &mut [S::B], acc: &mut Tally) {
     for i in first..first + ca.len() {
-        let (spring, longest2) = springs::gather(&ctx.model.gather, ctx.x, ctx.v, i);
+        let (spring, longest2) = gather::gather(g, ctx.x, ctx.v, i);
         acc.overstretched |= ctx.stretch2.is_some_and(|s2| longest2 > s2);
         let f = ctx.total(i, spring);
-        store.one(ca, cb, acc, first, i, f, ctx.x[i], ctx.v[i]);
+        sink.one(ca, cb, acc, first, i, f, ctx.x[i], ctx.v[i]);
     }
 }
 
 /// The general gather for the vertices whose outputs are `a`, `b`, from global vertex `start`.
-fn gather_range<S: Store>(ctx: &Context, store: &S, a: &mut [S::A], b: &mut [S::B], start: usize) -> Tally {
+fn gather_range<S: Sink>(ctx: &Context, g: &gather::SpringGather, sink: &S, a: &mut [S::A], b: &mut [S::B], start: usize) -> Tally {
     // At most MAX_CHUNKS work items of at least CHUNK vertices, each with its statistics.
     const MAX_CHUNKS: usize = 64;
     let chunk = a.len().div_ceil(MAX_CHUNKS).max(CHUNK);
     let mut parts = [Tally::default(); MAX_CHUNKS];
     let chunks = a.len().div_ceil(chunk);
-    parallel::for_each_chunk2_with(a, b, chunk, &mut parts[..chunks], |k, ca, cb, acc| gather_chunk(ctx, store, start + k * chunk, ca, cb, acc));
+    parallel::for_each_chunk2_with(a, b, chunk, &mut parts[..chunks], |k, ca, cb, acc| gather_chunk(ctx, g, sink, start + k * chunk, ca, cb, acc));
     let mut stats = Tally::default();
     for p in &parts[..chunks] {
         stats.add(p);

@@ -10,13 +10,13 @@
 //! (`DEPTH`; of the two halo rows, only the springs that reach the band);
 //! (3) if r is the band's own, sums for each of its vertices minus its six
 //! backward springs (rows r − 2 … r) and plus its six forward ones, and hands
-//! the total to a [`Store`]. Sixteen vertices go at once; the rings (about
+//! the total to a [`Sink`]. Sixteen vertices go at once; the rings (about
 //! 33 KB at 128 columns, with the spring parameters of a row about the size
-//! of the level-1 data cache, which measurably matters) stay in the L1 cache.
+//! of the level-1 data cache) stay in the L1 cache.
 //! Every ring row starts a cache line ([`Aligned`]), so no block written
 //! straddles two lines.
 //!
-//! The arithmetic is [`super::spring_law`], in the order of
+//! The arithmetic is [`crate::spring_law`], in the order of
 //! [`super::springs::gather`], its fused multiply–adds only where the law
 //! writes `mul_add`: a spring's force seen from its other end is the exact
 //! negation (IEEE subtraction and multiplication are sign-symmetric, and so
@@ -30,14 +30,14 @@
 
 use super::Context;
 use crate::aligned::Aligned;
-use super::spring_law;
-use super::store::Store;
-use crate::model::GridStencil;
+use crate::spring_law;
+use super::sink::Sink;
+use super::grid_stencil::GridStencil;
 use crate::simd::Isa;
 use std::ops::Range;
 
 /// Lanes per block.
-pub const LANES: usize = crate::model::STENCIL_BLOCK;
+pub(crate) const LANES: usize = super::grid_stencil::BLOCK;
 pub(crate) type Lane = [f32; LANES];
 
 /// Rows in the state ring; a fourth row stays zero and stands for the rows past the cloth.
@@ -50,10 +50,9 @@ const RING: usize = 3;
 const DEPTH: [usize; 6] = [1, 1, 2, 2, 2, 3];
 
 /// Buffers of one band. Aligned to two cache lines, so that no two bands'
-/// threads ever write to one line: with the bands' scratch side by side in
-/// a vector, one band's statistics written at every block shared a line with
-/// the next band's ring pointers, read at every row (22 % of a step on two
-/// threads, coming and going with the heap's layout).
+/// threads ever write to one line (the bands' scratch lies side by side in
+/// a vector: one band's statistics would share a line with the next band's
+/// ring pointers, read at every row).
 #[derive(Debug, Clone, Default)]
 #[repr(align(128))]
 pub struct BandScratch {
@@ -105,12 +104,12 @@ impl Ring {
 
 crate::simd::multiversion! {
     /// Computes the forces on the rows `band` of the cloth and hands every
-    /// vertex's total force to `store`, whose outputs `out` start at global vertex `start`.
-    pub(crate) fn band<S: Store>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: &mut BandScratch, store: &S, out: (&mut [S::A], &mut [S::B], usize)) => band_body
+    /// vertex's total force to `sink`, whose outputs `out` start at global vertex `start`.
+    pub(crate) fn band<S: Sink>(ctx: &Context, st: &GridStencil, band: Range<usize>, sc: &mut BandScratch, sink: &S, out: (&mut [S::A], &mut [S::B], usize)) => band_body
 }
 
 #[inline(always)]
-fn band_body<I: Isa, S: Store>(isa: I, ctx: &Context, st: &GridStencil, band: Range<usize>, sc: &mut BandScratch, store: &S, out: (&mut [S::A], &mut [S::B], usize)) {
+fn band_body<I: Isa, S: Sink>(isa: I, ctx: &Context, st: &GridStencil, band: Range<usize>, sc: &mut BandScratch, sink: &S, out: (&mut [S::A], &mut [S::B], usize)) {
     let (oa, ob, start) = out;
     let ring = Ring::new(st);
     let rings = sc.state.iter_mut().map(|a| (a, RING)).chain(sc.force.iter_mut().zip(DEPTH).flat_map(|(f, d)| f.iter_mut().map(move |a| (a, d))));
@@ -134,7 +133,7 @@ fn band_body<I: Isa, S: Store>(isa: I, ctx: &Context, st: &GridStencil, band: Ra
         let above = band.start.saturating_sub(r);
         tally.overstretched |= springs_of_row(st, &ring, r, above, &sc.state, &mut sc.force, ctx.stretch2);
         if r >= band.start {
-            finish_row(isa, ctx, st, &ring, r, sc, &mut tally, store, (&mut *oa, &mut *ob, start));
+            finish_row(isa, ctx, st, &ring, r, sc, &mut tally, sink, (&mut *oa, &mut *ob, start));
         }
     }
     sc.tally = tally;
@@ -200,9 +199,8 @@ fn springs_of_row(st: &GridStencil, ring: &Ring, r: usize, above: usize, state: 
 }
 
 /// The blocks of `w` floats from buffer index `at` of each of the six state
-/// arrays. Written out, not `array::from_fn`, which the compiler left as a
-/// call, made at every row and offset (3 % of a scene-1 step with the
-/// parameters' one, and the call cleared the vector registers).
+/// arrays. Written out, not `array::from_fn`, which the compiler may leave
+/// as a call at every row and offset (and a call clears the vector registers).
 #[inline(always)]
 fn blocks6(s: &[Aligned; 6], at: usize, w: usize) -> [&[Lane]; 6] {
     let b = |q: usize| s[q][at..at + w].as_chunks::<LANES>().0;
@@ -215,10 +213,8 @@ fn blocks6(s: &[Aligned; 6], at: usize, w: usize) -> [&[Lane]; 6] {
 /// when `CHECK` and a spring (rest length > 0: not a missing one) has
 /// l² > `stretch2`·l₀² or a length that is not finite.
 ///
-/// The 21 accesses are not bounds-checked. Whether the compiler hoists the
-/// checks of rows held in arrays out of the loop changed with unrelated
-/// edits (a field added to the stencil's struct brought back 12 checks per
-/// block, 8 % of a step).
+/// The 21 accesses are not bounds-checked: whether the compiler hoists the
+/// checks of rows held in arrays out of the loop depends on unrelated code.
 ///
 /// # Safety
 /// `b` must be less than the length of every row in `i`, `j`, `p` and `out`.
@@ -230,8 +226,7 @@ unsafe fn spring_block<const CHECK: bool>(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p:
         unsafe { row.get_unchecked(b) }
     }
     // Plain indexing, not `array::map`: whether the compiler inlines a
-    // `map` into this, the hottest loop, has changed with unrelated edits
-    // elsewhere (20 % of a step when it does not).
+    // `map` into this, the hottest loop, depends on unrelated code.
     let (xi, yi, zi, ui, vi, wi) = (at(i[0], b), at(i[1], b), at(i[2], b), at(i[3], b), at(i[4], b), at(i[5], b));
     let (xj, yj, zj, uj, vj, wj) = (at(j[0], b), at(j[1], b), at(j[2], b), at(j[3], b), at(j[4], b), at(j[5], b));
     let (rest, k, c) = (at(p[0], b), at(p[1], b), at(p[2], b));
@@ -253,10 +248,10 @@ unsafe fn spring_block<const CHECK: bool>(i: &[&[Lane]; 6], j: &[&[Lane]; 6], p:
     over
 }
 
-/// Sums the spring forces on row `r` and hands each vertex's total to the store.
+/// Sums the spring forces on row `r` and hands each vertex's total to the sink.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn finish_row<I: Isa, S: Store>(isa: I, ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, sc: &BandScratch, tally: &mut super::Tally, store: &S, out: (&mut [S::A], &mut [S::B], usize)) {
+fn finish_row<I: Isa, S: Sink>(isa: I, ctx: &Context, st: &GridStencil, ring: &Ring, r: usize, sc: &BandScratch, tally: &mut super::Tally, sink: &S, out: (&mut [S::A], &mut [S::B], usize)) {
     let (oa, ob, start) = out;
     let (ri, w) = (r as isize, ring.width);
     // Backward springs, most distant first (offsets 2nx, nx+1, nx, nx−1, 2, 1):
@@ -285,17 +280,17 @@ fn finish_row<I: Isa, S: Store>(isa: I, ctx: &Context, st: &GridStencil, ring: &
         let g0 = st.base as usize + r * ring.nx + col;
         let valid = (ring.nx - col).min(LANES);
         // Masses of the block; padding lanes get zeros (no force, no motion).
-        let (m, iw) = match (model.mass[g0..].first_chunk::<LANES>(), model.inv_mass[g0..].first_chunk::<LANES>()) {
+        let (m, iw) = match (model.mass[g0..].first_chunk::<LANES>(), ctx.inv_mass[g0..].first_chunk::<LANES>()) {
             (Some(m), Some(iw)) if valid == LANES => (*m, *iw),
             _ => {
                 let (mut m, mut iw) = ([0.0f32; LANES], [0.0f32; LANES]);
                 m[..valid].copy_from_slice(&model.mass[g0..g0 + valid]);
-                iw[..valid].copy_from_slice(&model.inv_mass[g0..g0 + valid]);
+                iw[..valid].copy_from_slice(&ctx.inv_mass[g0..g0 + valid]);
                 (m, iw)
             }
         };
         let f = ctx.total_lanes(g0, 0..valid, &spring, v, &m);
-        store.lanes(isa, oa, ob, tally, start, g0, 0..valid, &f, x, v, &iw);
+        sink.lanes(isa, oa, ob, tally, start, g0, 0..valid, &f, x, v, &iw);
     }
 }
 
@@ -303,9 +298,8 @@ fn finish_row<I: Isa, S: Store>(isa: I, ctx: &Context, st: &GridStencil, ring: &
 /// minus the backward springs' forces seen from their other ends (most
 /// distant first), then the forward springs' (nearest first).
 ///
-/// The 36 reads are not bounds-checked. (Checked, they cost 4 % of a
-/// scene-1 step at 128²: the compiler cannot hoist the checks of rows it
-/// holds in an array.)
+/// The 36 reads are not bounds-checked: the compiler cannot hoist the
+/// checks of rows it holds in an array.
 ///
 /// # Safety
 /// `b` must be less than the length of every row in `backward` and `forward`.

@@ -1,17 +1,33 @@
-use super::{accelerations, IntegratorScratch};
-use crate::model::Model;
-use crate::state::State;
+//! Position (drift–kick–drift) Verlet: x½ = x + v·dt/2 (pins at t + dt/2),
+//! v' = v + a(x½, v)·dt, x' = x½ + v'·dt/2.
 
-/// Drift–kick–drift: x½ = x + v·dt/2 (pins at t + dt/2), v' = v + a(x½, v)·dt, x' = x½ + v'·dt/2.
-pub fn step(model: &Model, state: &mut State, dt: f32, s: &mut IntegratorScratch) {
-    let h = 0.5 * dt;
-    for (x, v) in state.positions.iter_mut().zip(&state.velocities) {
-        *x += *v * h;
+use super::{Accelerations, Advanced, Registration, Step, TimeStepper};
+use crate::forces::ForceLayout;
+use crate::state::State;
+use glam::Vec3;
+
+pub(super) const REGISTRATION: Registration =
+    Registration { name: "verlet", aliases: &["position-verlet"], build: |m| Box::new(PositionVerlet(Accelerations::new(m))) };
+
+#[derive(Debug, Clone)]
+struct PositionVerlet(Accelerations);
+
+impl TimeStepper for PositionVerlet {
+    fn advance(&mut self, step: &Step, state: &mut State, start: &mut Vec<Vec3>) -> Advanced {
+        start.copy_from_slice(&state.positions);
+        let (dt, h) = (step.dt, 0.5 * step.dt);
+        for (x, v) in state.positions.iter_mut().zip(&state.velocities) {
+            *x += *v * h;
+        }
+        step.model.place_pins(step.t0 + h as f64, &mut state.positions);
+        let a = self.0.at(step, &state.positions, &state.velocities);
+        for ((x, v), a) in state.positions.iter_mut().zip(state.velocities.iter_mut()).zip(a) {
+            *v += *a * dt;
+            *x += *v * h;
+        }
+        Advanced::default()
     }
-    model.place_pins(state.time + h as f64, &mut state.positions);
-    accelerations(model, &state.positions, &state.velocities, s);
-    for ((x, v), a) in state.positions.iter_mut().zip(state.velocities.iter_mut()).zip(&s.force) {
-        *v += *a * dt;
-        *x += *v * h;
+    fn layout(&self) -> &ForceLayout {
+        self.0.layout()
     }
 }

@@ -3,7 +3,7 @@
 use super::mass::{lumped_areas, triangle_areas};
 use super::pins::PinGroup;
 use super::spec::*;
-use super::springs::{SpringGather, Springs};
+use super::springs::Springs;
 use super::{ClothInfo, Model};
 use crate::collide::Collider;
 use crate::error::ModelError;
@@ -54,8 +54,7 @@ impl ModelBuilder {
             mass: Vec::new(),
             inv_mass: Vec::new(),
             springs: Springs::default(),
-            gather: SpringGather::default(),
-            grid_stencils: Vec::new(),
+            neighbours: Csr::default(),
             vertex_triangles: Csr::default(),
             pins: Vec::new(),
             forces: self.forces,
@@ -70,7 +69,9 @@ impl ModelBuilder {
             pin_fields.extend((0..spec.pins.len()).map(|pi| format!("cloth[{ci}].pin[{pi}]")));
         }
         let n = m.rest_positions.len();
-        m.gather = SpringGather::build(n, &m.springs);
+        let sp = &m.springs;
+        m.neighbours = Csr::from_pairs(n, sp.a.iter().zip(&sp.b).flat_map(|(&a, &b)| [(a, b), (b, a)]));
+        m.neighbours.sort_rows();
         m.vertex_triangles = Csr::from_pairs(
             n,
             m.triangles.iter().enumerate().flat_map(|(t, tri)| tri.iter().map(move |&v| (v, t as u32))),
@@ -222,7 +223,7 @@ fn add_cloth(m: &mut Model, spec: &ClothSpec, f: &str) -> Result<(), ModelError>
     let first_spring = m.springs.len();
     for &(a, b, kind) in &pairs {
         // Measured as the force law measures lengths, so the rest shape is exactly at rest.
-        let rest = crate::forces::spring_law::length((positions[b as usize] - positions[a as usize]).to_array());
+        let rest = crate::spring_law::length((positions[b as usize] - positions[a as usize]).to_array());
         if !(rest > 1e-9) {
             return Err(ModelError::mesh(
                 format!("{f}.mesh"),
@@ -241,12 +242,6 @@ fn add_cloth(m: &mut Model, spec: &ClothSpec, f: &str) -> Result<(), ModelError>
         let mu = ma * mb / (ma + mb);
         let c = 2.0 * zeta * (k * mu).sqrt();
         m.springs.push(base + a, base + b, rest, k, c, kind);
-    }
-    if let Some((nx, ny)) = grid {
-        let springs = first_spring..m.springs.len();
-        if let Some(st) = super::GridStencil::build(&m.springs, springs, base..base + nv, nx, ny) {
-            m.grid_stencils.push(st);
-        }
     }
     if !finite3(spec.initial_velocity) {
         return Err(ModelError::param(format!("{f}.velocity"), "a finite velocity in m/s", spec.initial_velocity));
@@ -268,6 +263,7 @@ fn add_cloth(m: &mut Model, spec: &ClothSpec, f: &str) -> Result<(), ModelError>
         name: spec.name.clone(),
         vertices: base..base + nv,
         triangles: tri_base..tri_base + triangles.len() as u32,
+        springs: first_spring as u32..m.springs.len() as u32,
         grid,
         area,
         mass: mass.iter().sum(),

@@ -31,7 +31,7 @@ impl<'a> Exempt<'a> {
     /// the rule applies — of the same cloth and closer than 2r at rest.
     #[inline]
     pub fn is_exempt(&self, a: u32, b: u32) -> bool {
-        if self.model.gather.connected(a, b) {
+        if self.model.connected(a, b) {
             return true;
         }
         let ca = self.cloth_of(a);

@@ -187,14 +187,14 @@ pub fn overlapping_pairs(model: &Model, settings: &MarbleSettings, positions: &[
 }
 
 /// Finds and resolves overlapping marbles at the end of a step. `start` holds
-/// the positions at the start of the step. `dt` [s] is the step length.
-pub fn respond(model: &Model, settings: &MarbleSettings, start: &[Vec3], state: &mut State, _dt: f32, ws: &mut Workspace) -> MarbleStats {
+/// the positions at the start of the step; vertices with `inv_mass` 0
+/// (pinned or held) are never moved.
+pub(crate) fn respond(model: &Model, settings: &MarbleSettings, inv_mass: &[f32], start: &[Vec3], state: &mut State, ws: &mut Workspace) -> MarbleStats {
     let d = 2.0 * settings.radius_m();
     if d.is_nan() || d <= 0.0 {
         return MarbleStats::default(); // not validated: nothing to do
     }
     ws.prepare(model.vertex_count());
-    let inv_mass = &model.inv_mass;
     let backing_up = matches!(settings.response, MarbleResponse::BackUp { .. });
     if backing_up {
         backup::set_targets(inv_mass, start, &state.positions, ws);
@@ -226,7 +226,7 @@ pub fn respond(model: &Model, settings: &MarbleSettings, start: &[Vec3], state: 
         MarbleResponse::BackUp { max_iterations } => backup::resolve(&exempt, inv_mass, start, positions, max_iterations, d, ws),
         MarbleResponse::Separate { iterations } => separate::resolve(&exempt, inv_mass, start, positions, iterations, d, ws),
     };
-    velocity::apply(settings.velocity, &model.inv_mass, &state.positions, &mut state.velocities, ws);
+    velocity::apply(settings.velocity, inv_mass, &state.positions, &mut state.velocities, ws);
     for &v in &ws.moved_list {
         ws.moved[v as usize] = false;
     }

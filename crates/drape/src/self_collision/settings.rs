@@ -21,15 +21,11 @@ impl Default for MarbleRadius {
     /// pierces the cell centre has its end points h/2 above and below it, about
     /// √(h²/2 + h²/4) = 0.87·h from the corners, so it is caught when
     /// 2r > 0.87·h. Cells stretched s times make that 0.87·s·h: 2r = 1.4·h
-    /// holds up to s = 1.6 (0.6·h, the default until then, up to 1.38, and
-    /// scene 1's cloth stretches 1.35× at its pins). The nearest pairs of a
+    /// holds up to s = 1.6 (scene 1's cloth stretches 1.35× at its pins). The nearest pairs of a
     /// grid that no spring joins are a knight's move apart, √5·h = 2.24·h, so
     /// at rest they are 1.6× clear of 2r = 1.4·h and the cloth may compress
     /// to 62 % before they touch. The cloth reads as 2r = 1.4·h thick where
-    /// it folds onto itself. (The change to 0.7 was first argued from
-    /// crossings in a test's sphere drape; those came from a cloth that had
-    /// slid off the frictionless sphere and crumpled in free fall, and they
-    /// happened at 0.7·h too: `tests/self_collision_pinned_middle.rs`.)
+    /// it folds onto itself.
     fn default() -> Self {
         MarbleRadius::RelativeToEdge(0.7)
     }

@@ -74,7 +74,7 @@ pub fn model(cloth: ClothSpec, colliders: Vec<Collider>) -> Model {
 /// thickness) at the state's time [m]; ≤ 0 when nothing is inside.
 pub fn deepest(model: &Model, state: &State) -> f32 {
     let mut worst = f32::NEG_INFINITY;
-    for c in &model.colliders {
+    for c in model.colliders() {
         for (i, &x) in state.positions.iter().enumerate() {
             if !model.is_pinned(i) {
                 worst = worst.max(c.penetration(x, state.time));
@@ -91,7 +91,7 @@ pub fn run_checked(model: &Model, state: &mut State, dt: f32, steps: u32, tol: f
     let mut solver = Solver::new(model, SolverSettings::default());
     let mut most = 0;
     for k in 0..steps {
-        let r = solver.step(model, state, dt).unwrap();
+        let r = solver.step(model, state, &Control::NONE, dt).unwrap();
         let d = deepest(model, state);
         assert!(d <= tol, "step {k}: a vertex is {d:e} m inside a collider");
         assert_eq!(r.contacts.still_inside, 0, "step {k}");

@@ -70,7 +70,7 @@ impl ClothCase {
 }
 
 pub fn integrator() -> impl Strategy<Value = Integrator> {
-    prop_oneof![Just(Integrator::ExplicitEuler), Just(Integrator::SymplecticEuler), Just(Integrator::PositionVerlet), Just(Integrator::Rk4)]
+    prop_oneof![Just(Integrator::EXPLICIT_EULER), Just(Integrator::SYMPLECTIC_EULER), Just(Integrator::POSITION_VERLET), Just(Integrator::RK4)]
 }
 
 /// Velocities to add to the start state [m/s], one per vertex (cycled).

@@ -1,57 +1,23 @@
-//! What becomes of a vertex's total force: a [`Store`] writes it into the
-//! outputs of the chunk of vertices being processed.
+//! The fused step's [`Sink`]: each vertex advanced by symplectic Euler and
+//! its contacts resolved as soon as its force is known.
 
-use super::stencil::{LANES, Lane};
-use super::Tally;
-use crate::collide::StepContacts;
+use crate::collide::ContactQuery;
+use crate::forces::{LANES, Lane, Sink, Tally};
 use crate::simd::Isa;
 use glam::Vec3;
 use std::ops::Range;
 
-/// Receives total forces, one vertex or one block of stencil lanes at a time,
-/// and writes into two output arrays whose chunk starts at global vertex
-/// `start`; `acc` gathers the contact statistics and checks of the work item.
-pub(crate) trait Store: Sync {
-    type A: Send;
-    type B: Send;
-    /// Lanes `lanes` of the block starting at global vertex `g0`, with the
-    /// block's forces, positions, velocities and inverse masses as lanes.
-    #[allow(clippy::too_many_arguments)]
-    fn lanes<I: Isa>(&self, isa: I, a: &mut [Self::A], b: &mut [Self::B], acc: &mut Tally, start: usize, g0: usize, lanes: Range<usize>, f: &[Lane; 3], x: [&Lane; 3], v: [&Lane; 3], w: &Lane);
-    /// One vertex.
-    #[allow(clippy::too_many_arguments)]
-    fn one(&self, a: &mut [Self::A], b: &mut [Self::B], acc: &mut Tally, start: usize, i: usize, f: Vec3, x: Vec3, v: Vec3);
-}
-
-/// Writes forces [N].
-pub(crate) struct ForceStore;
-
-impl Store for ForceStore {
-    type A = Vec3;
-    type B = ();
-    #[inline(always)]
-    fn lanes<I: Isa>(&self, _: I, a: &mut [Vec3], _: &mut [()], _: &mut Tally, start: usize, g0: usize, lanes: Range<usize>, f: &[Lane; 3], _: [&Lane; 3], _: [&Lane; 3], _: &Lane) {
-        for l in lanes {
-            a[g0 + l - start] = Vec3::new(f[0][l], f[1][l], f[2][l]);
-        }
-    }
-    #[inline(always)]
-    fn one(&self, a: &mut [Vec3], _: &mut [()], _: &mut Tally, start: usize, i: usize, f: Vec3, _: Vec3, _: Vec3) {
-        a[i - start] = f;
-    }
-}
-
 /// Advances vertices by symplectic Euler: v' = v + (f/m)·dt, x' = x + v'·dt,
 /// then applies the cloth–object response to the free vertices that may be
-/// in contact (the same per-vertex code as [`crate::collide::respond`]);
+/// in contact (the same per-vertex code as the solver's separate response pass);
 /// writes x' [m] and v' [m/s].
-pub(crate) struct SymplecticStore<'a> {
+pub(super) struct AdvanceSink<'a> {
     pub dt: f32,
     pub inv_mass: &'a [f32],
-    pub contacts: Option<&'a StepContacts<'a>>,
+    pub contacts: Option<&'a ContactQuery<'a>>,
 }
 
-impl Store for SymplecticStore<'_> {
+impl Sink for AdvanceSink<'_> {
     type A = Vec3;
     type B = Vec3;
     #[inline(always)]

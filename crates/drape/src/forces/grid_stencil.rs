@@ -7,25 +7,25 @@
 //! the same arrays at the neighbour's place. Built once from [`Springs`], so
 //! the values are bit-for-bit those of the general per-vertex gather.
 
-use super::springs::Springs;
+use crate::model::Springs;
 use crate::aligned::Aligned;
 use glam::Vec3;
 use std::ops::Range;
 
 /// Lanes of the stencil's vector blocks; rows are padded to a multiple of it.
-pub const BLOCK: usize = 16;
+pub(crate) const BLOCK: usize = 16;
 
 /// Stencil data of one grid cloth.
 #[derive(Debug, Clone, PartialEq)]
-pub struct GridStencil {
+pub(crate) struct GridStencil {
     /// First global vertex index of the cloth.
-    pub base: u32,
-    pub nx: u32,
-    pub ny: u32,
+    pub(crate) base: u32,
+    pub(crate) nx: u32,
+    pub(crate) ny: u32,
     /// Index offsets of the six forward neighbours, in increasing order.
-    pub forward: [u32; 6],
+    pub(crate) forward: [u32; 6],
     /// Padded row length of the arrays: nx rounded up to a multiple of [`BLOCK`].
-    pub width: u32,
+    pub(crate) width: u32,
     /// Rest length [m], stiffness [N/m] and damping [N·s/m] of the springs,
     /// row after row: each row holds, for offset o = 0 … 5 and then for the
     /// three parameters, `width` values, the i-th for the spring from the
@@ -42,7 +42,7 @@ impl GridStencil {
     /// nx × ny grid) from the springs in `springs` (the cloth's are those
     /// touching its vertices). `None` if a spring does not fit the stencil,
     /// or the grid is too small to have an interior.
-    pub fn build(springs: &Springs, spring_range: Range<usize>, vertices: Range<u32>, nx: u32, ny: u32) -> Option<GridStencil> {
+    pub(crate) fn build(springs: &Springs, spring_range: Range<usize>, vertices: Range<u32>, nx: u32, ny: u32) -> Option<GridStencil> {
         if nx < 5 || ny < 5 {
             return None;
         }
@@ -108,18 +108,11 @@ impl GridStencil {
 
     /// Some spring of this cloth, at global positions `x`, is longer than
     /// √`limit2` times its rest length, or its length is not finite: the test
-    /// of [`Springs::first_overstretched`] for each of the cloth's springs,
+    /// of [`crate::guard::first_overstretched`] for each of the cloth's springs,
     /// row by row and offset by offset in the stencil's layout (contiguous
     /// positions, so the compiler vectorises it; no gathers by index).
     pub(crate) fn any_overstretched(&self, x: &[Vec3], limit2: f32) -> bool {
         any_overstretched_rows(self, x, limit2)
-    }
-
-    /// True when global vertex `i` belongs to this cloth.
-    #[inline]
-    pub fn contains(&self, i: usize) -> bool {
-        let b = self.base as usize;
-        i >= b && i < b + (self.nx * self.ny) as usize
     }
 }
 
@@ -144,9 +137,9 @@ fn any_overstretched_rows_body(_: impl crate::simd::Isa, st: &GridStencil, x: &[
             let n = nx.min(cloth.len() - b0);
             let (xa, xb, rest) = (&cloth[a0..a0 + n], &cloth[b0..b0 + n], &st.param(r, o, 0)[..n]);
             for ((&a, &b), &l0) in xa.iter().zip(xb).zip(rest) {
-                let l2 = crate::forces::spring_law::length_squared((b - a).to_array());
+                let l2 = crate::spring_law::length_squared((b - a).to_array());
                 // Missing springs have rest length 0, which `too_long` skips.
-                over |= crate::forces::spring_law::too_long(l2, l0, limit2);
+                over |= crate::spring_law::too_long(l2, l0, limit2);
             }
         }
     }

@@ -7,8 +7,7 @@
 //! and no division, the two slowest vector instructions (on AVX-512 they
 //! cost more than the rest of the spring together). Its sums of products are
 //! fused multiply–adds (`f32::mul_add`: one rounding, the IEEE operation),
-//! a sixth fewer vector operations in the spring loops and 3–5 % of a
-//! scene-1 step (BENCHMARKS.md). Being one IEEE operation, `mul_add` gives
+//! fewer vector operations in the spring loops. Being one IEEE operation, `mul_add` gives
 //! the same bits at every vector width and on every processor: one
 //! instruction in the kernels' AVX-512 and AVX2 copies (`crate::simd`), a
 //! call of the runtime's correctly rounded `fmaf` in code compiled without
@@ -22,10 +21,8 @@
 /// (and the guess's) minimise the largest relative error, found by
 /// `bench/inv_sqrt_constants.py` over every float in [1, 4): 4.57e-7
 /// over the whole normal range (four units in the
-/// last place; f32's own 1/√x rounds to 9e-8), checked in the tests. Three
-/// plain Newton steps (y·(3/2 − x/2·y²)) reach 1.3e-7 for two more
-/// operations in every spring (before the steps were fused, three more:
-/// 5 % of a scene-1 step, BENCHMARKS.md). Rest
+/// last place; f32's own 1/√x rounds to 9e-8), checked in the tests; two
+/// operations per spring fewer than three plain Newton steps. Rest
 /// lengths are measured with the same function, so this error never shows
 /// as a force at the rest shape; elsewhere it is far below what f32
 /// positions resolve.

@@ -1,0 +1,64 @@
+//! Hooks for the workspace's tests and benchmarks (hidden from the docs):
+//! oracles of the fast paths and models no builder makes. Not part of the
+//! API users should rely on.
+
+use crate::forces::{ForceLayout, Forces, Inputs};
+use crate::model::{ClothInfo, Model, Springs};
+use crate::topology::{Csr, SpringKind};
+use crate::ForceParams;
+use glam::Vec3;
+
+/// Two point masses [kg] joined by one undamped spring of stiffness `k`
+/// [N/m] along X, `stretch` [m] past its rest length `rest` [m]: not a
+/// cloth, so assembled here; no gravity, drag or wind.
+pub fn spring_pair(k: f32, m1: f32, m2: f32, rest: f32, stretch: f32) -> Model {
+    let mut springs = Springs::default();
+    springs.push(0, 1, rest, k, 0.0, SpringKind::Structural);
+    let mut neighbours = Csr::from_pairs(2, [(0, 1), (1, 0)].into_iter());
+    neighbours.sort_rows();
+    Model {
+        rest_positions: vec![Vec3::ZERO, Vec3::new(rest + stretch, 0.0, 0.0)],
+        initial_velocities: vec![Vec3::ZERO; 2],
+        triangles: vec![],
+        mass: vec![m1, m2],
+        inv_mass: vec![1.0 / m1, 1.0 / m2],
+        springs,
+        neighbours,
+        vertex_triangles: Csr::from_pairs(2, std::iter::empty()),
+        pins: vec![],
+        forces: ForceParams { gravity: Vec3::ZERO, drag: 0.0, ..ForceParams::default() },
+        cloths: vec![ClothInfo { name: "pair".into(), vertices: 0..2, triangles: 0..0, springs: 0..1, grid: None, area: 0.0, mass: m1 + m2 }],
+        colliders: vec![],
+        self_collision: None,
+    }
+}
+
+/// The total force [N] on every vertex at `x`, `v`: through the stencil
+/// where it applies, or (`gather_only`) through the general gather, its oracle.
+pub fn forces(model: &Model, x: &[Vec3], v: &[Vec3], gather_only: bool) -> Vec<Vec3> {
+    let layout = if gather_only { ForceLayout::gather_only(model) } else { ForceLayout::new(model) };
+    let mut out = vec![Vec3::ZERO; x.len()];
+    Forces::with_layout(layout).compute(model, Inputs { x, v, inv_mass: &model.inv_mass, stretch2: None }, &mut out);
+    out
+}
+
+/// How many cloths take the vectorised stencil.
+pub fn stencil_count(model: &Model) -> usize {
+    ForceLayout::new(model).stencils().len()
+}
+
+/// The guard's quick stretch test.
+pub fn any_overstretched(model: &Model, x: &[Vec3], limit: f32) -> bool {
+    ForceLayout::new(model).any_overstretched(model, x, limit)
+}
+
+/// The guard's spring-by-spring search, the quick test's oracle.
+pub fn first_overstretched(model: &Model, x: &[Vec3], limit: f32) -> Option<usize> {
+    crate::guard::first_overstretched(&model.springs, x, limit)
+}
+
+/// Runs `f` on a worker of the global pool with the others standing by, as
+/// the solver runs its steps.
+pub fn on_worker<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    crate::parallel::Pool::default().run(f)
+}
