@@ -9,22 +9,28 @@
 
 mod budget;
 mod builtin;
+#[cfg(feature = "render")]
 mod camera;
 mod check;
 mod init;
 mod interrupt;
+#[cfg(feature = "render")]
 mod picture;
 mod profile_report;
 mod progress;
+#[cfg(feature = "render")]
 mod render;
+#[cfg(feature = "render")]
 mod render_progress;
 mod report;
 mod resume;
 mod run;
+#[cfg(feature = "render")]
 mod run_film;
 mod scene_arg;
 mod session;
 mod torus;
+#[cfg(feature = "render")]
 mod view;
 
 use clap::{Parser, Subcommand};
@@ -59,12 +65,14 @@ enum Command {
     /// written are bit-identical to those of a run that was never stopped.
     /// Exit codes as for `run`.
     Resume(resume::ResumeArgs),
+    #[cfg(feature = "render")]
     /// Render a scene's run into a picture (.png), an animation (.gif) or a
     /// video (.mp4, through ffmpeg), or two scenes side by side (--compare).
     ///
     /// Needs a Vulkan driver; without a GPU, Mesa's software one works
     /// (Debian/Ubuntu: apt-get install mesa-vulkan-drivers).
     Render(render::RenderArgs),
+    #[cfg(feature = "render")]
     /// Open a window on the scene's live simulation: drag the cloth to pull
     /// it, drag elsewhere to orbit, right-drag to pan, wheel to zoom; space
     /// play/pause, S one frame, R reset, W wireframe, F frame, Q quit.
@@ -115,7 +123,9 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Run(args) => run::run(args),
         Command::Resume(args) => resume::resume(args),
+        #[cfg(feature = "render")]
         Command::Render(args) => render::render(args),
+        #[cfg(feature = "render")]
         Command::View(args) => view::view(args),
         Command::Scenes => {
             for b in builtin::BUILTINS {

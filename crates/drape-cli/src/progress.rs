@@ -32,6 +32,7 @@ pub struct FrameStatus {
 
 impl Progress {
     /// Progress of frames `1..=frames`.
+    #[cfg(feature = "render")]
     pub fn new(frames: u64, quiet: bool) -> Progress {
         Self::resumed(0, frames, quiet)
     }

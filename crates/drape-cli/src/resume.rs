@@ -35,8 +35,10 @@ pub struct ResumeArgs {
     /// Also render the whole run into FILE, as `drape run --render` does:
     /// the frames before the checkpoint are read back from the run folder
     /// (or, for GLB, from the checkpoint), the rest as they are simulated.
+    #[cfg(feature = "render")]
     #[arg(long, value_name = "FILE")]
     pub render: Option<PathBuf>,
+    #[cfg(feature = "render")]
     #[command(flatten)]
     pub picture: crate::picture::PictureArgs,
 }
@@ -77,10 +79,16 @@ pub fn resume(args: ResumeArgs) -> Result<(), Failure> {
     if ckpt.kept_frames.len() != kept || ckpt.kept_frames.iter().any(|f| f.len() != scene.model.vertex_count()) {
         return Err(Failure::Input(anyhow!("{label}: invalid: it keeps {} frames for {} output at frame {}", ckpt.kept_frames.len(), format.name(), ckpt.frame)));
     }
-    let mut film = crate::run_film::RunFilm::prepare(args.render.as_deref(), &args.picture, &scene, args.quiet).map_err(Failure::Input)?;
-    if let Some(film) = &mut film {
-        earlier_frames(film, &args.dir, &scene, format, &ckpt).map_err(Failure::Input)?;
-    }
+    #[cfg(feature = "render")]
+    let film = {
+        let mut film = crate::run_film::RunFilm::prepare(args.render.as_deref(), &args.picture, &scene, args.quiet).map_err(Failure::Input)?;
+        if let Some(film) = &mut film {
+            earlier_frames(film, &args.dir, &scene, format, &ckpt).map_err(Failure::Input)?;
+        }
+        film
+    };
+    #[cfg(not(feature = "render"))]
+    let film = None;
     let interrupt = Interrupt::install().context("cannot install the Ctrl-C handler").map_err(Failure::Run)?;
     let mut out = OutputDir::prepare(&args.dir).map_err(Failure::input)?;
     out.remove_stale_temporaries();
@@ -102,6 +110,7 @@ pub fn resume(args: ResumeArgs) -> Result<(), Failure> {
     run::finish(outcome, &scene, run, &mut out, args.quiet, start, ckpt.frame)
 }
 
+#[cfg(feature = "render")]
 /// Hands the film frames 0..=the checkpoint's, read back from the run folder
 /// (or the checkpoint's kept frames, for GLB), at the times the solver gave
 /// them: the same sums of step lengths, so moving colliders are posed alike.

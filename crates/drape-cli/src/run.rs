@@ -62,8 +62,10 @@ pub struct RunArgs {
     pub force: bool,
     /// Also render the run into FILE as it is simulated: .png (the last
     /// frame, or --frame), .gif or .mp4 (through ffmpeg); see `drape render`.
+    #[cfg(feature = "render")]
     #[arg(long, value_name = "FILE")]
     pub render: Option<PathBuf>,
+    #[cfg(feature = "render")]
     #[command(flatten)]
     pub picture: crate::picture::PictureArgs,
 }
@@ -90,7 +92,10 @@ pub fn run(args: RunArgs) -> Result<(), Failure> {
     budget::check(estimate, frames, format, &dir, args.force).map_err(Failure::Input)?;
     let mut scene = plan.build().map_err(Failure::input)?;
     scene.timing.frames = frames;
+    #[cfg(feature = "render")]
     let film = crate::run_film::RunFilm::prepare(args.render.as_deref(), &args.picture, &scene, args.quiet).map_err(Failure::Input)?;
+    #[cfg(not(feature = "render"))]
+    let film = None;
     if dir.join(CHECKPOINT_FILE_NAME).exists() && !args.force {
         return Err(Failure::Input(anyhow!(
             "{}: holds the checkpoint of an earlier run: continue it with `drape resume {}`, or pass --force to start over",
@@ -147,18 +152,33 @@ fn interrupted_message(dir: &Path, frame: u32, frames: u32) -> String {
 }
 
 /// The `--render` film, if any, as the session's frame observer.
-pub(crate) struct Film(pub Option<crate::run_film::RunFilm>);
+pub(crate) struct Film(pub Option<Recording>);
+
+#[cfg(feature = "render")]
+pub(crate) type Recording = crate::run_film::RunFilm;
+/// Built without pictures there is no film.
+#[cfg(not(feature = "render"))]
+pub(crate) enum Recording {}
 
 impl FrameObserver for Film {
     fn frame(&mut self, state: &State) {
+        #[cfg(feature = "render")]
         if let Some(f) = &mut self.0 {
             f.push(state);
         }
+        #[cfg(not(feature = "render"))]
+        let _ = state;
     }
     fn finish(&mut self, model: &Model) -> anyhow::Result<()> {
         match self.0.take() {
+            #[cfg(feature = "render")]
             Some(f) => f.finish(model),
-            None => Ok(()),
+            #[cfg(not(feature = "render"))]
+            Some(never) => match never {},
+            None => {
+                let _ = model;
+                Ok(())
+            }
         }
     }
 }

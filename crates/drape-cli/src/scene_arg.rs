@@ -3,13 +3,13 @@
 
 use crate::builtin;
 use anyhow::anyhow;
-use drape_io::Scene;
 use drape_io::scene::{ScenePlan, plan_scene, plan_scene_file};
 use std::path::Path;
 
 /// A path that exists is read as a scene file; otherwise a built-in name is
 /// looked up; otherwise the error says which it looked like.
-pub fn load(arg: &str) -> Result<Scene, anyhow::Error> {
+#[cfg(feature = "render")]
+pub fn load(arg: &str) -> Result<drape_io::Scene, anyhow::Error> {
     Ok(plan(arg)?.build()?)
 }
 

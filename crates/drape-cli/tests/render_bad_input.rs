@@ -1,5 +1,6 @@
 //! Bad picture options are refused before anything is simulated or written:
 //! exit code 2, one line on stderr, no file.
+#![cfg(feature = "render")]
 
 mod render_common;
 

@@ -1,4 +1,5 @@
 //! `drape render` and `drape run --render` write pictures that show the cloth.
+#![cfg(feature = "render")]
 
 mod render_common;
 

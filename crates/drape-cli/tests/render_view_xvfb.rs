@@ -1,6 +1,7 @@
 //! `drape view --screenshot` opens the viewer under Xvfb, plays frames and
 //! saves a PNG that shows the cloth. Runs where `xvfb-run` exists; required
 //! on CI (CI=true).
+#![cfg(feature = "render")]
 
 mod render_common;
 

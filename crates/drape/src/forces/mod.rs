@@ -135,6 +135,7 @@ pub(crate) struct Context<'a> {
     pub x: &'a [Vec3],
     pub v: &'a [Vec3],
     pub inv_mass: &'a [f32],
+    gather: &'a gather::SpringGather,
     triangle_force: Option<&'a [Vec3]>,
     pub stretch2: Option<f32>,
 }
@@ -195,8 +196,7 @@ fn run<S: Sink>(model: &Model, at: Inputs, layout: &ForceLayout, scratch: &mut F
     }
     let stencils = layout.stencils();
     scratch.grids.resize_with(stencils.len(), GridScratch::default);
-    let ctx = Context { model, x, v, inv_mass, triangle_force: if aero { Some(&scratch.triangle_force) } else { None }, stretch2 };
-    let g = layout.gather();
+    let ctx = Context { model, x, v, inv_mass, gather: layout.gather(), triangle_force: if aero { Some(&scratch.triangle_force) } else { None }, stretch2 };
     // Vertices in order: each grid cloth banded, everything between gathered.
     let (mut a, mut b) = (a, b);
     let mut next = 0usize;
@@ -205,13 +205,13 @@ fn run<S: Sink>(model: &Model, at: Inputs, layout: &ForceLayout, scratch: &mut F
         let (base, n) = (st.base as usize, (st.nx * st.ny) as usize);
         let (ga, ra) = std::mem::take(&mut a).split_at_mut(base - next);
         let (gb, rb) = std::mem::take(&mut b).split_at_mut(base - next);
-        stats.add(&gather_range(&ctx, g, sink, ga, gb, next));
+        stats.add(&gather_range(&ctx, sink, ga, gb, next));
         let (ca, ra) = ra.split_at_mut(n);
         let (cb, rb) = rb.split_at_mut(n);
         stats.add(&banded(&ctx, st, grid, sink, ca, cb));
         (a, b, next) = (ra, rb, base + n);
     }
-    stats.add(&gather_range(&ctx, g, sink, a, b, next));
+    stats.add(&gather_range(&ctx, sink, a, b, next));
     stats
 }
 
@@ -252,13 +252,13 @@ fn banded<S: Sink>(ctx: &Context, st: &GridStencil, grid: &mut GridScratch, sink
 
 crate::simd::multiversion! {
     /// The gather for the vertices from `first` whose outputs are `ca`, `cb`.
-    fn gather_chunk<S: Sink>(ctx: &Context, g: &gather::SpringGather, sink: &S, first: usize, ca: &mut [S::A], cb: &mut [S::B], acc: &mut Tally) => gather_chunk_body
+    fn gather_chunk<S: Sink>(ctx: &Context, sink: &S, first: usize, ca: &mut [S::A], cb: &mut [S::B], acc: &mut Tally) => gather_chunk_body
 }
 
 #[inline(always)]
-fn gather_chunk_body<I: crate::simd::Isa, S: Sink>(_: I, ctx: &Context, g: &gather::SpringGather, sink: &S, first: usize, ca: &mut [S::A], cb: &mut [S::B], acc: &mut Tally) {
+fn gather_chunk_body<I: crate::simd::Isa, S: Sink>(_: I, ctx: &Context, sink: &S, first: usize, ca: &mut [S::A], cb: &mut [S::B], acc: &mut Tally) {
     for i in first..first + ca.len() {
-        let (spring, longest2) = gather::gather(g, ctx.x, ctx.v, i);
+        let (spring, longest2) = gather::gather(ctx.gather, ctx.x, ctx.v, i);
         acc.overstretched |= ctx.stretch2.is_some_and(|s2| longest2 > s2);
         let f = ctx.total(i, spring);
         sink.one(ca, cb, acc, first, i, f, ctx.x[i], ctx.v[i]);
@@ -266,13 +266,13 @@ fn gather_chunk_body<I: crate::simd::Isa, S: Sink>(_: I, ctx: &Context, g: &gath
 }
 
 /// The general gather for the vertices whose outputs are `a`, `b`, from global vertex `start`.
-fn gather_range<S: Sink>(ctx: &Context, g: &gather::SpringGather, sink: &S, a: &mut [S::A], b: &mut [S::B], start: usize) -> Tally {
+fn gather_range<S: Sink>(ctx: &Context, sink: &S, a: &mut [S::A], b: &mut [S::B], start: usize) -> Tally {
     // At most MAX_CHUNKS work items of at least CHUNK vertices, each with its statistics.
     const MAX_CHUNKS: usize = 64;
     let chunk = a.len().div_ceil(MAX_CHUNKS).max(CHUNK);
     let mut parts = [Tally::default(); MAX_CHUNKS];
     let chunks = a.len().div_ceil(chunk);
-    parallel::for_each_chunk2_with(a, b, chunk, &mut parts[..chunks], |k, ca, cb, acc| gather_chunk(ctx, g, sink, start + k * chunk, ca, cb, acc));
+    parallel::for_each_chunk2_with(a, b, chunk, &mut parts[..chunks], |k, ca, cb, acc| gather_chunk(ctx, sink, start + k * chunk, ca, cb, acc));
     let mut stats = Tally::default();
     for p in &parts[..chunks] {
         stats.add(p);
