@@ -18,7 +18,7 @@ fuzz_target!(|data: &[u8]| {
     match parse_obj("f.obj", text) {
         Ok(m) => {
             assert!(m.positions.iter().all(|p| p.is_finite() && p.abs().max_element() <= MAX_COORDINATE));
-            for t in &m.triangles() {
+            for t in &m.triangles {
                 assert!(t.iter().all(|&v| (v as usize) < m.positions.len()));
                 assert!(t[0] != t[1] && t[1] != t[2] && t[0] != t[2]);
             }
@@ -27,11 +27,11 @@ fuzz_target!(|data: &[u8]| {
     }
     match parse_obj_for_check("f.obj", text) {
         Ok((m, _)) => {
-            assert!(m.triangles().iter().flatten().all(|&v| (v as usize) < m.positions.len()));
+            assert!(m.triangles.iter().flatten().all(|&v| (v as usize) < m.positions.len()));
             // What `drape check` runs on it (bounded, to keep executions fast).
-            if m.triangles().len() <= 512 {
-                drape::intersect::count_self_intersections(&m.positions, &m.triangles());
-                drape::intersect::skipped_triangles(&m.positions, &m.triangles());
+            if m.triangles.len() <= 512 {
+                drape::intersect::count_self_intersections(&m.positions, &m.triangles);
+                drape::intersect::skipped_triangles(&m.positions, &m.triangles);
             }
         }
         Err(e) => check_error(&e),

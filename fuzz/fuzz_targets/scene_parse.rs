@@ -23,7 +23,7 @@ fuzz_target!(|data: &[u8]| {
     match parse_scene("fuzz", "fuzz.toml", text, &FILES) {
         Ok(scene) => {
             assert!(scene.model.rest_positions().iter().all(|p| p.is_finite()));
-            let dt = scene.timing.dt();
+            let dt = scene.timing.clock().step_dt();
             assert!(dt.is_finite() && dt > 0.0, "dt {dt}");
             assert!(scene.model.mass().iter().all(|m| m.is_finite() && *m > 0.0), "masses");
             for w in &scene.warnings {

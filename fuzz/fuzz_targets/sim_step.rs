@@ -167,7 +167,8 @@ fn build(input: &Input) -> Option<(Model, SolverSettings, f32)> {
         b = b.self_collision(Some(marbles(m, &wild)));
     }
     let model = b.build().ok()?;
-    let integrator = [Integrator::EXPLICIT_EULER, Integrator::SYMPLECTIC_EULER, Integrator::POSITION_VERLET, Integrator::RK4][input.integrator as usize % 4];
+    let all: Vec<Integrator> = Integrator::all().collect();
+    let integrator = all[input.integrator as usize % all.len()];
     let settings = SolverSettings { integrator, max_stretch: wild(15, 1.5 + input.max_stretch as f32 / 10.0), collision_passes: 1 + input.passes as u32 % 4 };
     Some((model, settings, wild(16, log(input.dt, 1e-6, 0.1))))
 }
@@ -196,6 +197,7 @@ fuzz_target!(|input: Input| {
         match result {
             Ok(_) => check(&model, &state),
             Err(StepError::BlowUp { .. } | StepError::InvalidTimeStep(_)) => return,
+            Err(e @ StepError::InvalidControl(_)) => panic!("Control::NONE refused: {e}"),
         }
     }
 });

@@ -45,8 +45,7 @@ pub fn view(args: ViewArgs) -> Result<(), Failure> {
         Some(path) => Some(check_screenshot(path, args.frames.unwrap_or(1)).map_err(Failure::Input)?),
         None => None,
     };
-    let t = scene.timing;
-    let sim = ModelSimulation::new(scene.model, scene.solver, t.frame_dt(), t.substeps).map_err(|e| Failure::Input(e.into()))?;
+    let sim = ModelSimulation::new(scene.model, scene.solver, scene.timing.clock()).map_err(|e| Failure::Input(e.into()))?;
     let options = ViewerOptions {
         title: format!("drape: {}", scene.name),
         size,

@@ -7,11 +7,11 @@ use drape::{MarbleControl, SolverSettings, Vec3};
 use drape_render::viewer::{Controls, Grab, ModelSimulation, Simulation};
 
 fn sim() -> ModelSimulation {
-    ModelSimulation::new(drape_render::demo::drape_on_sphere(10), SolverSettings::default(), 1.0 / 60.0, 40).unwrap()
+    ModelSimulation::new(drape_render::demo::drape_on_sphere(10), SolverSettings::default(), drape::Clock::new(1.0 / 60.0, 40)).unwrap()
 }
 
 #[test]
-fn a_grabbed_vertex_follows_the_mouse_and_gets_its_mass_back() {
+fn a_grabbed_vertex_follows_the_mouse_and_is_released() {
     let mut s = sim();
     let v = 0u32;
     let start = s.scene().positions[v as usize];
@@ -74,9 +74,9 @@ fn pinned_vertices_cannot_be_grabbed() {
     let cloth = ClothSpec::grid(GridSpec::new(1.0, 1.0, 4, 4)).with_pins(vec![PinSpec::fixed(PinSelector::Corners(vec![Corner::I0J0]))]);
     let model = ModelBuilder::new().cloth(cloth).build().unwrap();
     let pinned = (0..model.vertex_count()).find(|&v| model.is_pinned(v)).unwrap() as u32;
-    let mut s = ModelSimulation::new(model, SolverSettings::default(), 1.0 / 60.0, 10).unwrap();
+    let mut s = ModelSimulation::new(model, SolverSettings::default(), drape::Clock::new(1.0 / 60.0, 10)).unwrap();
     assert!(!s.can_grab(pinned));
     s.set_grab(Some(Grab { vertex: pinned, target: Vec3::ONE }));
     assert!(!s.can_grab(99), "past the last vertex");
-    assert!(ModelSimulation::new(drape_render::demo::drape_on_sphere(4), SolverSettings::default(), 0.0, 10).is_err());
+    assert!(ModelSimulation::new(drape_render::demo::drape_on_sphere(4), SolverSettings::default(), drape::Clock::new(0.0, 10)).is_err());
 }

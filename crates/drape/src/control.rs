@@ -19,7 +19,8 @@ pub struct Control {
     /// Per collider, by its index in [`Model::colliders`]: switched off, or
     /// placed by hand. Colliders past the end of the list behave as described.
     pub colliders: Vec<ColliderControl>,
-    /// Every collider answers with this response instead of its own.
+    /// Every collider answers with this response instead of its own
+    /// (`Friction(0)` is `Slide`, as for a collider's own).
     pub response: Option<Response>,
     /// Cloth–cloth collisions: as the model says, off, or with other settings.
     pub marbles: MarbleControl,
@@ -99,6 +100,11 @@ impl Control {
         }
         if let Some(r) = self.response {
             r.validated("response").map_err(|e| StepError::InvalidControl(e.to_string()))?;
+        }
+        if let MarbleControl::On(s) = &self.marbles
+            && !(s.radius_m().is_finite() && s.radius_m() > 0.0)
+        {
+            return bad("marbles".into(), "settings not validated on the model (MarbleSettings::validated)".into());
         }
         Ok(())
     }

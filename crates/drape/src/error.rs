@@ -47,9 +47,9 @@ impl ModelError {
     }
 }
 
-/// Why the simulation stopped: the blow-up guard found a state that cannot be
-/// trusted. The state is left as it was at the end of the offending step and
-/// must not be written out.
+/// Why a step failed: the blow-up guard found a state that cannot be trusted
+/// (the state is left as it was at the end of the offending step and must
+/// not be written out), or the step's inputs were refused before it began.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum StepError {
     #[error(

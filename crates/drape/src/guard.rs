@@ -88,7 +88,7 @@ impl Guard {
     /// No spring of `positions` (the state after `step`, at `time`) past the stretch limit.
     fn check_stretch(&self, layout: &ForceLayout, model: &Model, positions: &[Vec3], step: u64, time: f64) -> Result<(), StepError> {
         // The quick test first; which spring, only when there is one.
-        if !layout.any_overstretched(model, positions, self.max_stretch) {
+        if !any_overstretched(layout, model, positions, self.max_stretch) {
             return Ok(());
         }
         let sp = &model.springs;
@@ -118,6 +118,33 @@ fn check_finite(state: &State, step: u64) -> Result<(), StepError> {
         }
     }
     Ok(())
+}
+
+/// Some spring is longer than `limit` times its rest length, or its length
+/// is not finite: what [`first_overstretched`] finds, without saying which.
+/// Grid cloths are checked in their stencil's layout (contiguous rows, so
+/// several times faster), the other springs one by one; the cloths in parallel.
+///
+/// # Panics
+/// If `positions` has fewer entries than the model has vertices.
+pub(crate) fn any_overstretched(layout: &ForceLayout, model: &Model, positions: &[Vec3], limit: f32) -> bool {
+    let stencils = layout.stencils();
+    let limit2 = limit * limit;
+    let mut next = 0;
+    let mut others = Vec::new();
+    for st in stencils {
+        others.push(next..st.springs.start);
+        next = st.springs.end;
+    }
+    others.push(next..model.springs.len());
+    let mut found = vec![false; stencils.len() + 1];
+    crate::parallel::for_each_chunk(&mut found, 1, |k, out| {
+        out[0] = match stencils.get(k) {
+            Some(st) => st.any_overstretched(positions, limit2),
+            None => others.iter().any(|r| first_overstretched_among(&model.springs, positions, limit, r.clone()).is_some()),
+        };
+    });
+    found.contains(&true)
 }
 
 /// The first spring (in order) longer than `limit` × its rest length, or
@@ -157,7 +184,6 @@ fn first_too_long_body(_: impl crate::simd::Isa, springs: &Springs, positions: &
         crate::spring_law::too_long(crate::spring_law::length_squared(d.to_array()), springs.rest[s], limit2)
     })
 }
-
 
 /// True when no component is NaN or infinite: a branch-free pass over the
 /// raw floats, cheap enough for every step.

@@ -35,13 +35,14 @@ pub mod error;
 pub mod model;
 pub mod self_collision;
 pub mod state;
+// Triangle–triangle intersection checks, for tests and tools.
+pub mod intersect;
 
 // The stages of a step, and the solver that runs them.
 mod clock;
 mod forces;
 mod guard;
 mod integrate;
-pub mod intersect;
 mod parallel;
 mod profile;
 mod solver;

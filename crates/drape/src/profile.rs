@@ -85,7 +85,7 @@ pub fn parts(model: &Model, state: &State, dt: f32, collision_passes: u32, reps:
     let object_collisions = median(reps, || {
         work.positions.copy_from_slice(&moved.positions);
         work.velocities.copy_from_slice(&moved.velocities);
-        collide::respond(model, &state.positions, &mut work, state.time, state.time + dt as f64, collision_passes);
+        collide::respond(model, &state.positions, &mut work, state.time, crate::Clock::advance(state.time, dt), collision_passes);
     });
     std::hint::black_box((&free, &work));
     Parts { forces, integration, object_collisions }

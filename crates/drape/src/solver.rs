@@ -99,7 +99,9 @@ impl Solver {
         self.profile.as_ref()
     }
 
-    /// [`crate::profile::parts`] on this solver's worker threads, as its steps run.
+    /// The parts of a step (forces, integration, the cloth–object response)
+    /// timed apart on `state`, `reps` times each, the median, on this
+    /// solver's worker threads as its steps run.
     pub fn time_parts(&self, model: &Model, state: &State, dt: f32, reps: usize) -> crate::profile::Parts {
         let passes = self.settings.collision_passes;
         self.pool.run(|| crate::profile::parts(model, state, dt, passes, reps))
@@ -137,9 +139,9 @@ impl Solver {
         self.steps(model, state, control, clock.step_dt(), clock.substeps())
     }
 
-    /// Takes `count` steps of `dt` seconds, all on one worker thread (see
-    /// [`crate::parallel::Pool::run`]: much cheaper than `count` calls of
-    /// [`Self::step`] for a small cloth), and checks the whole guard at the end.
+    /// Takes `count` steps of `dt` seconds, all on one worker thread while
+    /// the others stand by (much cheaper than `count` calls of [`Self::step`]
+    /// for a small cloth), and checks the whole guard at the end.
     pub fn steps(&mut self, model: &Model, state: &mut State, control: &Control, dt: f32, count: u32) -> Result<StepReport, StepError> {
         let pool = self.pool.clone();
         pool.run(|| {

@@ -49,7 +49,7 @@ pub fn stencil_count(model: &Model) -> usize {
 
 /// The guard's quick stretch test.
 pub fn any_overstretched(model: &Model, x: &[Vec3], limit: f32) -> bool {
-    ForceLayout::new(model).any_overstretched(model, x, limit)
+    crate::guard::any_overstretched(&ForceLayout::new(model), model, x, limit)
 }
 
 /// The guard's spring-by-spring search, the quick test's oracle.

@@ -24,7 +24,7 @@ fn free_fall_matches_the_parabola() {
         .unwrap();
     let dt = 1e-3f32;
     let n = 500u32;
-    for integ in ALL_INTEGRATORS {
+    for integ in all_integrators() {
         let mut s = State::new(&model);
         let mut sol = solver(&model, integ);
         for _ in 0..n {

@@ -20,7 +20,7 @@ fn pinned_vertices_stay_exactly_where_their_keyframes_say() {
         PinSpec::fixed(PinSelector::GridCoords(vec![[3, 7]])),
     ]);
     let model = ModelBuilder::new().cloth(spec).build().unwrap();
-    for integ in ALL_INTEGRATORS {
+    for integ in all_integrators() {
         let mut s = State::new(&model);
         let mut sol = solver(&model, integ);
         let fixed = 7 * 8 + 3;
@@ -47,7 +47,7 @@ fn the_guard_stops_a_diverging_run_with_step_time_and_hint() {
     spec.stiffness.structural = Stiffness::PerSpring(1e6);
     spec.pins = vec![PinSpec::fixed(PinSelector::Corners(vec![Corner::I0J0]))];
     let model = ModelBuilder::new().cloth(spec).build().unwrap();
-    for integ in ALL_INTEGRATORS {
+    for integ in all_integrators() {
         let mut s = State::new(&model);
         let mut sol = solver(&model, integ);
         let err = (0..1000).find_map(|_| sol.step(&model, &mut s, &Control::NONE, 0.01).err());

@@ -77,7 +77,7 @@ fn run(a: Args) -> Result<(), RenderError> {
     match a.mode.as_str() {
         "view" => {
             let model = drape_render::demo::drape_on_sphere(32);
-            let sim = ModelSimulation::new(model, SolverSettings::default(), 1.0 / 60.0, 40)?;
+            let sim = ModelSimulation::new(model, SolverSettings::default(), drape::Clock::new(1.0 / 60.0, 40))?;
             let screenshot = match (a.screenshot, a.frames) {
                 (Some(path), frames) => Some(Screenshot { path, frames: frames.unwrap_or(1) }),
                 (None, _) => None,

@@ -33,14 +33,11 @@ impl std::fmt::Debug for ModelSimulation {
 }
 
 impl ModelSimulation {
-    /// Steps `model` with `settings`, `substeps` solver steps per frame of
-    /// `frame_dt` seconds (e.g. 1/60 s and 40).
-    pub fn new(model: Model, settings: SolverSettings, frame_dt: f32, substeps: u32) -> Result<ModelSimulation, RenderError> {
+    /// Steps `model` with `settings`, a frame of `clock` at a time.
+    pub fn new(model: Model, settings: SolverSettings, clock: Clock) -> Result<ModelSimulation, RenderError> {
+        let frame_dt = clock.frame_dt();
         if !(frame_dt.is_finite() && frame_dt > 0.0) {
             return Err(RenderError::Scene(format!("frame duration must be a positive number of seconds, got {frame_dt}")));
-        }
-        if substeps == 0 {
-            return Err(RenderError::Scene("substeps per frame must be at least 1".into()));
         }
         let marbles = match model.self_collision() {
             Some(s) => s.clone(),
@@ -52,7 +49,7 @@ impl ModelSimulation {
             solver: Solver::new(&model, settings),
             state: State::new(&model),
             settings,
-            clock: Clock::new(frame_dt, substeps),
+            clock,
             marbles,
             controls,
             control: Control::NONE,
@@ -132,10 +129,10 @@ impl Simulation for ModelSimulation {
     }
 
     fn set_controls(&mut self, c: Controls) -> Result<(), String> {
-        self.control.marbles = if c.self_collision { MarbleControl::On(self.marbles.clone()) } else { MarbleControl::Off };
         if let Some(r) = c.response {
             r.validated("response").map_err(|e| e.to_string())?;
         }
+        self.control.marbles = if c.self_collision { MarbleControl::On(self.marbles.clone()) } else { MarbleControl::Off };
         self.control.response = c.response;
         self.controls = c;
         Ok(())

@@ -56,7 +56,8 @@ impl<'m> ContactQuery<'m> {
                 Some((a, b)) => Frame::from_poses(a, b, t0, t1),
                 None => Frame::new(c, t0, t1),
             };
-            ctl.enabled.then(|| Active { collider: c, frame, response: control.response.unwrap_or(c.response()) })
+            let response = control.response.and_then(|r| r.validated("response").ok()).unwrap_or(c.response());
+            ctl.enabled.then_some(Active { collider: c, frame, response })
         });
         let mut q = ContactQuery { stack: [None; STACK_FRAMES], heap: Vec::new(), len: 0, bounds: [None; STACK_FRAMES], passes: passes.max(1), sphere: None };
         for a in active {
@@ -137,7 +138,7 @@ impl<'m> ContactQuery<'m> {
 /// Lanes of the blocks [`ContactQuery::candidates`] tests.
 pub(crate) const LANES: usize = crate::forces::LANES;
 
-/// See [`super::respond`].
+/// See [`super::respond_with`].
 pub fn respond(query: &ContactQuery, inv_mass: &[f32], start: &[Vec3], state: &mut State) -> ContactStats {
     let mut stats = ContactStats::default();
     // Vertices are independent: chunks in parallel, their statistics combined

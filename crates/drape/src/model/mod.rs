@@ -119,7 +119,7 @@ impl Model {
     pub fn total_mass(&self) -> f32 {
         self.mass.iter().sum()
     }
-    /// True when the vertex is held by a pin group.
+    /// True when the vertex belongs to a pin group.
     #[inline]
     pub fn is_pinned(&self, v: usize) -> bool {
         self.inv_mass[v] == 0.0

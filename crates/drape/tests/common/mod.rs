@@ -17,5 +17,7 @@ pub fn solver(model: &Model, integrator: Integrator) -> Solver {
     Solver::new(model, SolverSettings { integrator, ..SolverSettings::default() })
 }
 
-pub const ALL_INTEGRATORS: [Integrator; 4] =
-    [Integrator::EXPLICIT_EULER, Integrator::SYMPLECTIC_EULER, Integrator::POSITION_VERLET, Integrator::RK4];
+/// Every registered integrator.
+pub fn all_integrators() -> Vec<Integrator> {
+    Integrator::all().collect()
+}
