@@ -102,17 +102,18 @@ fn stick_on_a_moving_collider_carries_the_start_with_it() {
 }
 
 #[test]
-fn friction_reduces_the_tangential_displacement_by_mu_times_depth() {
+fn friction_slows_the_tangential_velocity_by_mu_times_the_normal_speed_removed() {
     let plane = |mu| collider(Shape::Plane, Pose::IDENTITY, Response::Friction(mu));
     let start = Vec3::new(0.0, 0.0, 0.0);
     let end = Vec3::new(0.1, -0.01, 0.0);
     let v = Vec3::new(10.0, -1.0, 0.0);
-    // μ·depth = 0.02 < 0.1: slips 0.08, keeps 80 % of the tangential velocity.
+    // The contact removes 1 m/s of normal speed; μ·1 m/s = 2 < 10 m/s: keeps
+    // 80 % of the tangential velocity, and of the displacement (slips 0.08).
     let (s, _) = respond_one(&model_with(vec![plane(2.0)]), start, end, v, 0.0, 4);
     assert!((s.positions[0] - Vec3::new(0.08, 0.0, 0.0)).length() < 1e-6, "{}", s.positions[0]);
     assert!(s.positions[0].y >= 0.0);
     assert!((s.velocities[0] - Vec3::new(8.0, 0.0, 0.0)).length() < 1e-5, "{}", s.velocities[0]);
-    // μ·depth = 0.2 > 0.1: sticks, no tangential velocity left.
+    // μ·1 m/s = 20 > 10 m/s: sticks, no tangential velocity left.
     let (s, _) = respond_one(&model_with(vec![plane(20.0)]), start, end, v, 0.0, 4);
     assert!((s.positions[0] - start).length() < 1e-6, "{}", s.positions[0]);
     assert!(s.velocities[0].length() < 1e-6, "{}", s.velocities[0]);

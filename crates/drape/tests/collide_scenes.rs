@@ -119,10 +119,12 @@ fn cloth_resting_on_a_sphere_comes_to_rest_without_jitter() {
     let mut state = State::new(&m);
     let mut solver = Solver::new(&m, SolverSettings::default());
     let mut in_contact = 0;
-    for _ in 0..8000 {
+    // 6 s: the vertices near the rim, where the slope is steeper than
+    // atan μ, slide until the springs hold them, for about 5 s.
+    for _ in 0..12000 {
         in_contact = solver.step(&m, &mut state, &Control::NONE, DT).unwrap().contacts.contacts;
     }
-    // After 4 s: 0.1 µJ in a 0.2 kg cloth is 1 mm/s rms. A response that
+    // 0.1 µJ in a 0.2 kg cloth is 1 mm/s rms. A response that
     // left velocity into the surface, or pushed vertices out with a kick,
     // would keep the vertices on the ball buzzing; they are still.
     let ke = state.kinetic_energy(&m);

@@ -194,7 +194,7 @@ fn resolve_in<'a, 'm: 'a>(active: impl Iterator<Item = &'a Active<'m>> + Clone, 
                 touched = true;
                 stats.max_penetration = stats.max_penetration.max(depth);
             }
-            apply(a, &proj, depth, s, x, v);
+            apply(a, &proj, s, x, v);
         }
         if !hit {
             stats.contacts += touched as u32;
@@ -228,7 +228,7 @@ fn rounding(x: Vec3) -> f32 {
 }
 
 /// Moves one vertex out of one collider with its response and sets its velocity.
-fn apply(a: &Active, proj: &Projection, depth: f32, s: Vec3, x: &mut Vec3, v: &mut Vec3) {
+fn apply(a: &Active, proj: &Projection, s: Vec3, x: &mut Vec3, v: &mut Vec3) {
     let (c, f, response) = (a.collider, &a.frame, a.response);
     let n = f.rotate(proj.normal);
     let surface = f.world(proj.point) + n * c.thickness();
@@ -244,15 +244,21 @@ fn apply(a: &Active, proj: &Projection, depth: f32, s: Vec3, x: &mut Vec3, v: &m
             *v = contact_velocity(*v, f.surface_velocity(surface), n, 1.0);
         }
         Response::Friction(mu) => {
-            // Tangential displacement over the step relative to the surface.
+            // Coulomb's law on velocities relative to the surface: the
+            // tangential speed drops by at most μ × the normal speed the
+            // contact removes (sticking if that is all of it), whatever the
+            // step or the frame; the step's tangential displacement relative
+            // to the surface is scaled alike.
+            let vr = *v - f.surface_velocity(surface);
+            let vn = n.dot(vr);
+            let speed = (vr - n * vn).length();
+            let reduce = mu * outward(-vn);
             let d = surface - f.carry(s);
             let tangential = d - n * n.dot(d);
-            let len = tangential.length();
-            let reduce = mu * depth;
-            let (target, keep) = if len <= reduce {
+            let (target, keep) = if speed <= reduce {
                 (surface - tangential, 0.0)
             } else {
-                (surface - tangential * (reduce / len), 1.0 - reduce / len)
+                (surface - tangential * (reduce / speed), 1.0 - reduce / speed)
             };
             *x = target;
             *v = contact_velocity(*v, f.surface_velocity(target), n, keep);

@@ -15,9 +15,13 @@ pub enum Response {
     #[default]
     Slide,
     /// Coulomb friction with coefficient μ (dimensionless, ≥ 0): to the
-    /// surface, then the tangential displacement relative to the surface is
-    /// reduced by μ × the penetration depth removed (sticking if that is more
-    /// than all of it). μ = 0 is [`Response::Slide`].
+    /// surface, and the tangential velocity relative to the surface slowed
+    /// by μ × the inward normal speed the contact removes (sticking if that
+    /// is more than all of it), the step's tangential displacement scaled
+    /// alike. A law of velocities, so it holds at any step size and in a
+    /// moving collider's frame: a cloth on a slope of angle θ slides with
+    /// g·(sin θ − μ·cos θ) when μ < tan θ and stays put otherwise.
+    /// μ = 0 is [`Response::Slide`].
     Friction(f32),
 }
 

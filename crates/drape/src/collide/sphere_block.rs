@@ -144,13 +144,17 @@ impl SphereBlock {
                 }
                 SLIDE => (surface, contact_velocity(vl, n, 1.0), false),
                 _ => {
+                    // The surface is at rest: relative velocity is velocity.
+                    let vr = vl;
+                    let vn = dot(n, vr);
+                    let vt: [f32; 3] = std::array::from_fn(|k| vr[k] - n[k] * vn);
+                    let speed = dot(vt, vt).sqrt();
+                    let reduce = mu * super::respond::outward(-vn);
                     let d: [f32; 3] = std::array::from_fn(|k| surface[k] - sl[k]);
                     let nd = dot(n, d);
                     let tangential: [f32; 3] = std::array::from_fn(|k| d[k] - n[k] * nd);
-                    let len = dot(tangential, tangential).sqrt();
-                    let reduce = mu * c.depth;
-                    let all = len <= reduce;
-                    let (ratio, kept) = (reduce / len, 1.0 - reduce / len);
+                    let all = speed <= reduce;
+                    let (ratio, kept) = (reduce / speed, 1.0 - reduce / speed);
                     let target: [f32; 3] = std::array::from_fn(|k| if all { surface[k] - tangential[k] } else { surface[k] - tangential[k] * ratio });
                     (target, contact_velocity(vl, n, if all { 0.0 } else { kept }), false)
                 }
