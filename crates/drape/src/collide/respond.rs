@@ -246,8 +246,8 @@ fn apply(a: &Active, proj: &Projection, s: Vec3, x: &mut Vec3, v: &mut Vec3) {
         Response::Friction(mu) => {
             // Coulomb's law on velocities relative to the surface: the
             // tangential speed drops by at most μ × the normal speed the
-            // contact removes (sticking if that is all of it), whatever the
-            // step or the frame; the step's tangential displacement relative
+            // contact removes (sticking if that is at least all of it), at
+            // any step size; the step's tangential displacement relative
             // to the surface is scaled alike.
             let vr = *v - f.surface_velocity(surface);
             let vn = n.dot(vr);
@@ -255,11 +255,9 @@ fn apply(a: &Active, proj: &Projection, s: Vec3, x: &mut Vec3, v: &mut Vec3) {
             let reduce = mu * outward(-vn);
             let d = surface - f.carry(s);
             let tangential = d - n * n.dot(d);
-            let (target, keep) = if speed <= reduce {
-                (surface - tangential, 0.0)
-            } else {
-                (surface - tangential * (reduce / speed), 1.0 - reduce / speed)
-            };
+            // No normal speed removed, no friction (and no 0/0 at rest).
+            let ratio = if speed > 0.0 { reduce / speed } else { 0.0 };
+            let (target, keep) = if speed <= reduce && reduce > 0.0 { (surface - tangential, 0.0) } else { (surface - tangential * ratio, 1.0 - ratio) };
             *x = target;
             *v = contact_velocity(*v, f.surface_velocity(target), n, keep);
         }

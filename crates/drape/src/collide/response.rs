@@ -17,10 +17,11 @@ pub enum Response {
     /// Coulomb friction with coefficient μ (dimensionless, ≥ 0): to the
     /// surface, and the tangential velocity relative to the surface slowed
     /// by μ × the inward normal speed the contact removes (sticking if that
-    /// is more than all of it), the step's tangential displacement scaled
+    /// is at least all of it), the step's tangential displacement scaled
     /// alike. A law of velocities, so it holds at any step size and in a
-    /// moving collider's frame: a cloth on a slope of angle θ slides with
-    /// g·(sin θ − μ·cos θ) when μ < tan θ and stays put otherwise.
+    /// moving collider's frame (up to the rounding of its f32 poses, from
+    /// which its surface velocity is taken): a cloth on a slope of angle θ
+    /// slides with g·(sin θ − μ·cos θ) when μ < tan θ and stays put otherwise.
     /// μ = 0 is [`Response::Slide`].
     Friction(f32),
 }

@@ -153,8 +153,9 @@ impl SphereBlock {
                     let d: [f32; 3] = std::array::from_fn(|k| surface[k] - sl[k]);
                     let nd = dot(n, d);
                     let tangential: [f32; 3] = std::array::from_fn(|k| d[k] - n[k] * nd);
-                    let all = speed <= reduce;
-                    let (ratio, kept) = (reduce / speed, 1.0 - reduce / speed);
+                    let all = speed <= reduce && reduce > 0.0;
+                    let ratio = if speed > 0.0 { reduce / speed } else { 0.0 };
+                    let kept = 1.0 - ratio;
                     let target: [f32; 3] = std::array::from_fn(|k| if all { surface[k] - tangential[k] } else { surface[k] - tangential[k] * ratio });
                     (target, contact_velocity(vl, n, if all { 0.0 } else { kept }), false)
                 }
@@ -200,7 +201,7 @@ mod tests {
     use glam::Vec3;
 
     /// Lanes chosen to reach every branch: outside, grazing, inside, deep,
-    /// exactly at the centre, not a number, and moving every way.
+    /// exactly at the centre, not a number, moving every way, at rest.
     fn block(centre: Vec3, r: f32) -> ([Lane; 3], [Lane; 3], [Lane; 3]) {
         let (mut s, mut x, mut v) = ([[0.0f32; LANES]; 3], [[0.0f32; LANES]; 3], [[0.0f32; LANES]; 3]);
         for l in 0..LANES {
@@ -208,7 +209,13 @@ mod tests {
             let depth = [1.5, 1.01, 1.0, 0.999, 0.9, 0.5, 0.1, 0.0][l % 8];
             let p = centre + dir * (r * depth);
             let q = p + Vec3::new(0.01 * l as f32, 0.05, -0.02) * if l % 3 == 0 { 0.0 } else { 1.0 };
-            let vel = Vec3::new(1.0 - l as f32 * 0.2, -2.0 + 0.3 * l as f32, 0.5);
+            // Lane 4 at rest inside; lane 11 inside, leaving along the normal
+            // (no tangential speed and no load: no friction).
+            let vel = match l {
+                4 => Vec3::ZERO,
+                11 => dir * 1.5,
+                _ => Vec3::new(1.0 - l as f32 * 0.2, -2.0 + 0.3 * l as f32, 0.5),
+            };
             for k in 0..3 {
                 (x[k][l], s[k][l], v[k][l]) = (p[k], q[k], vel[k]);
             }
