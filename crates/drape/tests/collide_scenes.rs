@@ -277,3 +277,23 @@ fn stick_on_a_moving_ball_ends_at_the_start_moved_with_it() {
     let start = Pose::new(Vec3::new(0.0, -0.05, 0.0), Quat::from_rotation_x(0.3));
     stick_ends_at_the_carried_start(ColliderMotion::Velocity { start, linear: Vec3::new(0.1, 0.1, 0.0), angular: Vec3::new(0.5, 2.0, 0.0) }, 1e-6);
 }
+
+/// More colliders than the per-step frames kept on the stack (16): the one
+/// that touches, listed last, acts exactly as it does alone, and the 19 far
+/// away change nothing.
+#[test]
+fn many_colliders_act_as_the_one_that_touches() {
+    let ball = || collider(Shape::Sphere { radius: 0.3 }, Pose::at(Vec3::new(0.05, -0.35, 0.0)), Response::Friction(0.4));
+    let far = (0..19).map(|k| collider(Shape::Sphere { radius: 0.1 }, Pose::at(Vec3::new(10.0 + k as f32, 5.0, 0.0)), Response::Slide));
+    let run = |colliders: Vec<drape::collide::Collider>| {
+        let m = model(square(1.0, 17, Vec3::ZERO), colliders);
+        let mut state = State::new(&m);
+        let contacts = run_checked(&m, &mut state, DT, 600, DEPTH);
+        (state, contacts)
+    };
+    let (alone, touched) = run(vec![ball()]);
+    let (crowd, touched_too) = run(far.chain(std::iter::once(ball())).collect());
+    assert!(touched > 0 && touched == touched_too, "{touched} and {touched_too} contacts");
+    assert_eq!(alone.positions, crowd.positions);
+    assert_eq!(alone.velocities, crowd.velocities);
+}
