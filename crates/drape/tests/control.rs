@@ -128,3 +128,24 @@ fn bad_controls_are_refused_with_one_line() {
     refused(Control { response: Some(Response::Friction(-1.0)), ..Control::NONE }, &["response.mu", "non-negative"]);
     refused(Control { marbles: MarbleControl::On(MarbleSettings::default()), ..Control::NONE }, &["marbles", "validated"]);
 }
+
+#[test]
+fn a_held_vertex_of_a_mesh_cloth_ends_on_its_target() {
+    // The same grid as a mesh: its forces go through the per-vertex gather, not the stencil.
+    let grid = ModelBuilder::new().cloth(ClothSpec::grid(GridSpec::new(1.0, 1.0, 12, 12))).build().unwrap();
+    let model = ModelBuilder::new().cloth(ClothSpec::mesh(grid.rest_positions().to_vec(), grid.triangles().to_vec())).build().unwrap();
+    assert_eq!(drape::testing::stencil_count(&model), 0);
+    let mut state = State::new(&model);
+    let mut solver = Solver::new(&model, SolverSettings::default());
+    let v = 77u32;
+    let start = state.positions[v as usize];
+    for k in 1..=100 {
+        let target = start + Vec3::new(0.0, 0.002 * k as f32, 0.0);
+        let control = Control { held: vec![(v, target)], ..Control::NONE };
+        solver.steps(&model, &mut state, &control, DT, 1).unwrap();
+        assert_eq!(state.positions[v as usize], target, "step {k}");
+    }
+    let others = state.positions.iter().enumerate().filter(|&(i, _)| i != v as usize);
+    assert!(others.clone().all(|(_, p)| p.y < start.y + 0.2), "only the held vertex is lifted that far");
+    assert!(state.positions[v as usize + 1].y > state.positions[0].y, "its neighbour hangs from it, above the free corner");
+}
