@@ -2,7 +2,7 @@
 //! energy, and where the scene has them, contacts with colliders, marble
 //! overlaps and self-intersections.
 
-use drape::{Model, State, StepReport};
+use drape::{Model, SolveStats, State, StepReport};
 use drape_io::checkpoint::RunTotals;
 use drape_io::{Format, OutputDir, Scene};
 
@@ -30,6 +30,8 @@ pub struct RunStats {
     /// Self-intersecting triangle pairs: at the last frame, the most and where.
     last_intersections: usize,
     max_intersections: (usize, u64),
+    /// The implicit integrator's linear solves over the run (steps 0 when explicit).
+    pub solve: SolveStats,
     /// Total and kinetic energy at the end [J].
     pub energy: f64,
     pub kinetic: f64,
@@ -92,6 +94,10 @@ impl RunStats {
         self.steps = state.step;
         self.max_strain = self.max_strain.max(state.max_strain(model));
         let mut parts = Vec::new();
+        if r.solve.steps > 0 {
+            self.solve.merge(&r.solve);
+            parts.push(format!("solve {:.1} iterations/step  residual {:.1e}", r.solve.mean_iterations(), r.solve.max_residual));
+        }
         if self.colliders {
             let c = &r.contacts;
             self.max_contacts = self.max_contacts.max(c.contacts);
@@ -124,6 +130,17 @@ impl RunStats {
     /// Summary lines beyond the basics.
     pub fn extra_lines(&self) -> Vec<String> {
         let mut out = Vec::new();
+        let s = &self.solve;
+        if s.steps > 0 {
+            out.push(format!(
+                "linear solve: {:.1} conjugate gradient iterations per step (at most {}), largest final residual {:.2e}, {} of {} steps stopped at the iteration cap",
+                s.mean_iterations(),
+                s.max_iterations,
+                s.max_residual,
+                s.unconverged,
+                s.steps
+            ));
+        }
         if self.colliders {
             out.push(format!(
                 "contacts: at most {} vertices in a frame, deepest penetration before the response {:.3} mm, at most {} vertices still inside after it",
@@ -174,6 +191,13 @@ pub fn summary(scene: &Scene, format: Format, out: &OutputDir, t: &RunStats, wal
     println!("max strain {:.2} %, energy at the end {:.6} J (kinetic {:.6} J)", t.max_strain * 100.0, t.energy, t.kinetic);
     for line in t.extra_lines() {
         println!("{line}");
+    }
+    if t.solve.unconverged > 0 {
+        let i = scene.solver.implicit;
+        eprintln!(
+            "warning: the implicit solve stopped above its tolerance {:e} in {} of {} steps (largest residual {:.2e}): raise simulation.max_iterations (now {}) or take more substeps",
+            i.tolerance, t.solve.unconverged, t.solve.steps, t.solve.max_residual, i.max_iterations
+        );
     }
     println!("wrote {} {} file(s) to {}", out.written().len(), format.name().to_uppercase(), out.path().display());
 }

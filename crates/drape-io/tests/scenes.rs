@@ -112,12 +112,15 @@ fn hanging_falls_from_its_two_corners() {
     let scene = load("hanging");
     assert_eq!(scene.model.pins().len(), 1);
     assert_eq!(scene.model.pins()[0].vertices, vec![0, 31]);
-    // After 0.2 s the free far edge has fallen nearly freely (½ g t² = 0.196 m),
-    // held back a little by the springs; nothing rises above the start plane.
+    // After 0.2 s the free far edge has fallen nearly freely (½ g t² = 0.196 m,
+    // and ½ g t h more with a first-order step of h), held back a little by
+    // the springs; nothing rises above the start plane.
     let (state, _) = run(&scene, 6);
     let lowest = state.positions.iter().map(|p| p.y).fold(f32::INFINITY, f32::min);
     let highest = state.positions.iter().map(|p| p.y).fold(f32::NEG_INFINITY, f32::max);
-    assert!((1.5 - 0.2..1.5 - 0.12).contains(&lowest), "lowest {lowest}");
+    let (t, h) = (0.2f32, scene.timing.clock().step_dt());
+    let free_fall = 0.5 * 9.81 * t * (t + h);
+    assert!((1.5 - free_fall - 1e-3..1.5 - 0.12).contains(&lowest), "lowest {lowest}, free fall {free_fall} m");
     assert!(highest <= 1.5 + 1e-3, "highest {highest}");
 }
 

@@ -5,6 +5,9 @@
 //! Options: --scene 1|2, --n N, --threads T, --substeps S, --sim-time T [s]
 //! (overrides --substeps), --warmup W, --marbles off|back-up|separate
 //! (scene 2, default back-up), --obj FILE (final mesh), --json FILE (append).
+//! Scene 3 is the stiff drape (scene 1's cloth at --membrane, --shear and
+//! --bend moduli [N/m]); any scene takes --integrator NAME, --dt DT [s], and
+//! for an implicit integrator --tolerance and --max-iterations.
 //! To time two builds against each other, alternate their binaries
 //! (`bench/ab.sh`).
 
@@ -26,12 +29,19 @@ fn main() {
     let warmup = num("--warmup", 20.0) as u64;
     let marbles = if scene == 2 { Marbles::parse(&opt("--marbles").unwrap_or("back-up".into())).expect("--marbles: off, back-up or separate") } else { Marbles::Off };
     rayon::ThreadPoolBuilder::new().num_threads(threads).build_global().expect("one global thread pool");
-    let model = peer_scenes::model(scene, n, marbles);
-    let dt = peer_scenes::dt(n);
+    let model = match scene {
+        3 => peer_scenes::stiff_drape(n, num("--membrane", 2e4) as f32, num("--shear", 2e3) as f32, num("--bend", 20.0) as f32),
+        _ => peer_scenes::model(scene, n, marbles),
+    };
+    let dt = num("--dt", peer_scenes::dt(n) as f64) as f32;
+    let integrator = opt("--integrator").map(|s| Integrator::parse(&s).unwrap_or_else(|| panic!("--integrator: one of {}", Integrator::names()))).unwrap_or_default();
     let sim_time = num("--sim-time", 0.0);
     let total = if sim_time > 0.0 { (sim_time / dt as f64).round() as u64 - warmup } else { num("--substeps", 1000.0) as u64 };
     let mut state = State::new(&model);
-    let mut solver = Solver::new(&model, SolverSettings::default());
+    let d = ImplicitSettings::default();
+    let implicit = ImplicitSettings { tolerance: num("--tolerance", d.tolerance as f64) as f32, max_iterations: num("--max-iterations", d.max_iterations as f64) as u32 };
+    let mut solver = Solver::new(&model, SolverSettings { integrator, implicit, ..SolverSettings::default() });
+    let mut solve = SolveStats::default();
     for _ in 0..warmup {
         solver.step(&model, &mut state, &Control::NONE, dt).expect("the benchmark is stable");
     }
@@ -49,6 +59,7 @@ fn main() {
             batch_rates.push(count as f64 * (n * n) as f64 / tb.elapsed().as_secs_f64());
         }
         max_overlaps = max_overlaps.max(r.marbles.most_remaining_pairs);
+        solve.merge(&r.solve);
         left -= count;
     }
     let wall = t0.elapsed().as_secs_f64();
@@ -68,15 +79,19 @@ fn main() {
         }
     }
     let mut json = format!(
-        "{{\"peer\": \"drape\", \"version\": \"{}\", \"solver\": \"mass-spring, fused symplectic Euler\", \"scene\": {scene}, \"n\": {n}, \"threads\": {threads}, \"dt\": {dt}, \"timed_substeps\": {total}, \"timed_wall_s\": {wall:.6}, \"substeps_per_s\": {:.3}, \"vertex_substeps_per_s\": {:.6e}, \"realtime_factor\": {:.5}, \"batch_rate_median\": {median:.6e}, \"batch_rate_fastest\": {fastest:.6e}, \"self_collision\": \"{marbles:?}\", \"finite\": {}, \"struct_stretch_max\": {smax:.6}, \"struct_stretch_mean\": {:.6}, \"struct_compress_min\": {smin:.6}",
+        "{{\"peer\": \"drape\", \"version\": \"{}\", \"solver\": \"mass-spring, {integrator:?}\", \"cg_iterations_mean\": {:.2}, \"cg_iterations_max\": {}, \"cg_residual_max\": {:.3e}, \"cg_unconverged\": {}, \"scene\": {scene}, \"n\": {n}, \"threads\": {threads}, \"dt\": {dt}, \"timed_substeps\": {total}, \"timed_wall_s\": {wall:.6}, \"substeps_per_s\": {:.3}, \"vertex_substeps_per_s\": {:.6e}, \"realtime_factor\": {:.5}, \"batch_rate_median\": {median:.6e}, \"batch_rate_fastest\": {fastest:.6e}, \"self_collision\": \"{marbles:?}\", \"finite\": {}, \"struct_stretch_max\": {smax:.6}, \"struct_stretch_mean\": {:.6}, \"struct_compress_min\": {smin:.6}",
         env!("CARGO_PKG_VERSION"),
+        solve.mean_iterations(),
+        solve.max_iterations,
+        solve.max_residual,
+        solve.unconverged,
         total as f64 / wall,
         total as f64 * (n * n) as f64 / wall,
         total as f64 * dt as f64 / wall,
         p.iter().all(|x| x.is_finite()),
         ssum / count as f64,
     );
-    if scene == 1 {
+    if scene != 2 {
         let d: Vec<f32> = p.iter().map(|x| (*x - peer_scenes::SPHERE_CENTRE).length()).collect();
         let min = d.iter().copied().fold(f32::MAX, f32::min);
         let inside = d.iter().filter(|&&x| x < peer_scenes::SPHERE_RADIUS - 1e-6).count();

@@ -77,7 +77,7 @@ pub enum StepError {
 
 /// The hint the guard gives for an unstable spring system.
 pub(crate) const BLOWUP_HINT: &str =
-    "use a smaller time step (more substeps per frame), more damping, softer springs, or the symplectic Euler / RK4 integrator";
+    "use a smaller time step (more substeps per frame), more damping, softer springs, or the backward-euler integrator (stable at any step)";
 
 /// The worker threads of a solver could not be started.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -54,9 +54,9 @@ pub use clock::Clock;
 pub use control::{ColliderControl, Control, MarbleControl};
 pub use error::{ModelError, StepError, ThreadsError};
 pub use glam::{Quat, Vec3};
-pub use integrate::Integrator;
+pub use integrate::{ImplicitSettings, Integrator, SolveStats};
 pub use model::{
-    ClothSpec, ClothSource, Corner, Damping, ForceParams, GridSpec, Keyframe, MassSpec, Model,
+    ClothSpec, ClothSource, Corner, Damping, ForceParams, GridSpec, Keyframe, MassSpec, Material, Model,
     ModelBuilder, PinMotion, PinSelector, PinSpec, SpringKind, Stiffness, StiffnessSet,
 };
 pub use profile::{Parts, Profile};

@@ -33,6 +33,23 @@ pub fn for_each_item<T: Send>(items: &mut [T], f: impl Fn(usize, &mut T) + Sync 
     }
 }
 
+/// Like [`for_each_chunk`], also handing chunk `k` the scratch item
+/// `scratch[k]` (which must have one item per chunk).
+pub fn for_each_chunk_with<T: Send, S: Send>(out: &mut [T], chunk: usize, scratch: &mut [S], f: impl Fn(usize, &mut [T], &mut S) + Sync + Send) {
+    debug_assert_eq!(scratch.len(), out.len().div_ceil(chunk));
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        if scratch.len() > 1 {
+            out.par_chunks_mut(chunk).zip(scratch.par_iter_mut()).enumerate().for_each(|(k, (x, s))| f(k, x, s));
+            return;
+        }
+    }
+    for (k, (x, s)) in out.chunks_mut(chunk).zip(scratch.iter_mut()).enumerate() {
+        f(k, x, s);
+    }
+}
+
 /// Like [`for_each_chunk`] over two equally long outputs cut at the same
 /// places, also handing chunk `k` the scratch item `scratch[k]`
 /// (which must have one item per chunk).

@@ -11,7 +11,7 @@ use crate::collide::{self, ContactQuery, ContactStats};
 use crate::control::Control;
 use crate::error::{StepError, ThreadsError};
 use crate::guard::{Guard, StepDone};
-use crate::integrate::{Integrator, Step, TimeStepper};
+use crate::integrate::{ImplicitSettings, Integrator, SolveStats, Step, TimeStepper};
 use crate::model::Model;
 use crate::parallel::Pool;
 use crate::profile::{Laps, Profile};
@@ -31,11 +31,13 @@ pub struct SolverSettings {
     /// Passes of the cloth–object response, so a vertex pushed out of one
     /// collider into another is resolved too. Default 4.
     pub collision_passes: u32,
+    /// The linear solve of implicit integrators.
+    pub implicit: ImplicitSettings,
 }
 
 impl Default for SolverSettings {
     fn default() -> Self {
-        SolverSettings { integrator: Integrator::SYMPLECTIC_EULER, max_stretch: 10.0, collision_passes: 4 }
+        SolverSettings { integrator: Integrator::SYMPLECTIC_EULER, max_stretch: 10.0, collision_passes: 4, implicit: ImplicitSettings::default() }
     }
 }
 
@@ -44,6 +46,8 @@ impl Default for SolverSettings {
 pub struct StepReport {
     pub contacts: ContactStats,
     pub marbles: MarbleStats,
+    /// The implicit integrators' linear solves.
+    pub solve: SolveStats,
 }
 
 impl StepReport {
@@ -51,6 +55,7 @@ impl StepReport {
     pub fn merge(&mut self, later: &StepReport) {
         self.contacts.merge(&later.contacts);
         self.marbles.merge(&later.marbles);
+        self.solve.merge(&later.solve);
     }
 }
 
@@ -78,7 +83,7 @@ impl Solver {
         let n = model.vertex_count();
         Solver {
             settings,
-            stepper: settings.integrator.build(model),
+            stepper: settings.integrator.build(model, &settings),
             guard: Guard { max_stretch: settings.max_stretch },
             start: vec![Vec3::ZERO; n],
             kinematic: Vec::new(),
@@ -198,7 +203,8 @@ impl Solver {
         laps.lap(&mut profile.forces_and_integration);
         profile.fused_contacts = advanced.contacts.is_some();
 
-        let mut report = StepReport::default();
+        profile.linear_solve += advanced.solve_time;
+        let mut report = StepReport { solve: advanced.solve.unwrap_or_default(), ..StepReport::default() };
         if let Some(q) = &contacts {
             report.contacts = match advanced.contacts {
                 Some(c) => c,

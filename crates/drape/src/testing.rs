@@ -12,8 +12,15 @@ use glam::Vec3;
 /// [N/m] along X, `stretch` [m] past its rest length `rest` [m]: not a
 /// cloth, so assembled here; no gravity, drag or wind.
 pub fn spring_pair(k: f32, m1: f32, m2: f32, rest: f32, stretch: f32) -> Model {
+    spring_pair_in(k, 0.0, m1, m2, rest, stretch, Vec3::ZERO, false)
+}
+
+/// [`spring_pair`] with a dashpot `c` [N·s/m] and gravity `g` [m/s²], the
+/// first mass fixed (inverse mass 0, as a pin's) when `fixed_first`.
+#[allow(clippy::too_many_arguments)]
+pub fn spring_pair_in(k: f32, c: f32, m1: f32, m2: f32, rest: f32, stretch: f32, g: Vec3, fixed_first: bool) -> Model {
     let mut springs = Springs::default();
-    springs.push(0, 1, rest, k, 0.0, SpringKind::Structural);
+    springs.push(0, 1, rest, k, c, SpringKind::Structural);
     let mut neighbours = Csr::from_pairs(2, [(0, 1), (1, 0)].into_iter());
     neighbours.sort_rows();
     Model {
@@ -21,12 +28,12 @@ pub fn spring_pair(k: f32, m1: f32, m2: f32, rest: f32, stretch: f32) -> Model {
         initial_velocities: vec![Vec3::ZERO; 2],
         triangles: vec![],
         mass: vec![m1, m2],
-        inv_mass: vec![1.0 / m1, 1.0 / m2],
+        inv_mass: vec![if fixed_first { 0.0 } else { 1.0 / m1 }, 1.0 / m2],
         springs,
         neighbours,
         vertex_triangles: Csr::from_pairs(2, std::iter::empty()),
         pins: vec![],
-        forces: ForceParams { gravity: Vec3::ZERO, drag: 0.0, ..ForceParams::default() },
+        forces: ForceParams { gravity: g, drag: 0.0, ..ForceParams::default() },
         cloths: vec![ClothInfo { name: "pair".into(), vertices: 0..2, triangles: 0..0, springs: 0..1, grid: None, area: 0.0, mass: m1 + m2 }],
         colliders: vec![],
         self_collision: None,

@@ -34,20 +34,23 @@ fn free_fall_matches_the_parabola() {
         // The discrete solutions for a constant acceleration: the schemes'
         // known truncation terms, ±½·g·t·dt for the first-order ones.
         let offset = match integ.name() {
-            "symplectic-euler" => 0.5 * g * t * dt, // g dt² n(n+1)/2
+            "symplectic-euler" | "backward-euler" => 0.5 * g * t * dt, // g dt² n(n+1)/2
             "explicit-euler" => -0.5 * g * t * dt,  // g dt² n(n−1)/2
             _ => Vec3::ZERO,                        // verlet, rk4
         };
+        // An implicit step's velocity change is exact to its solve's relative
+        // tolerance: at most that fraction of g·dt per step, ½·tol·g·t² in position.
+        let solve = if integ.is_implicit() { ImplicitSettings::default().tolerance * 0.5 * g.length() * t * t } else { 0.0 };
         for (x, x0) in s.positions.iter().zip(model.rest_positions()) {
             let exact = *x0 + v0 * t + 0.5 * g * t * t;
             let err = (*x - (exact + offset)).length();
             // f32 rounding over 500 steps of positions of size ~1 m.
-            assert!(err < 2e-4, "{integ:?}: error {err} m at t = {t}");
+            assert!(err < 2e-4 + solve, "{integ:?}: error {err} m at t = {t}");
             let analytic_err = (*x - exact).length();
-            assert!(analytic_err <= 0.5 * g.length() * t * dt + 2e-4, "{integ:?}: {analytic_err}");
+            assert!(analytic_err <= 0.5 * g.length() * t * dt + 2e-4 + solve, "{integ:?}: {analytic_err}");
         }
         for v in &s.velocities {
-            assert!((*v - (v0 + g * t)).length() < 1e-3, "{integ:?}: velocity {v}");
+            assert!((*v - (v0 + g * t)).length() < 1e-3 + 2.0 * solve / t, "{integ:?}: velocity {v}");
         }
     }
 }

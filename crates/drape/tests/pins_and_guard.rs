@@ -43,11 +43,8 @@ fn pinned_vertices_stay_exactly_where_their_keyframes_say() {
 #[test]
 fn the_guard_stops_a_diverging_run_with_step_time_and_hint() {
     // Stiff springs, a huge step: explicit Euler diverges within a few steps.
-    let mut spec = ClothSpec::grid(GridSpec::new(1.0, 1.0, 8, 8));
-    spec.stiffness.structural = Stiffness::PerSpring(1e6);
-    spec.pins = vec![PinSpec::fixed(PinSelector::Corners(vec![Corner::I0J0]))];
-    let model = ModelBuilder::new().cloth(spec).build().unwrap();
-    for integ in all_integrators() {
+    let model = stiff_cloth();
+    for integ in all_integrators().into_iter().filter(|i| !i.is_implicit()) {
         let mut s = State::new(&model);
         let mut sol = solver(&model, integ);
         let err = (0..1000).find_map(|_| sol.step(&model, &mut s, &Control::NONE, 0.01).err());
@@ -58,6 +55,27 @@ fn the_guard_stops_a_diverging_run_with_step_time_and_hint() {
         let msg = err_text(&model, integ);
         assert!(msg.contains("at step") && msg.contains("hint"), "{msg}");
     }
+}
+
+/// The run that blows every explicit integrator up, implicit: 10 s of
+/// 1/100 s steps with springs of 1e6 N/m, finite and within the guard.
+#[test]
+fn backward_euler_takes_the_diverging_run_without_a_blow_up() {
+    let model = stiff_cloth();
+    let mut s = State::new(&model);
+    let mut sol = solver(&model, Integrator::BACKWARD_EULER);
+    let r = sol.steps(&model, &mut s, &Control::NONE, 0.01, 1000).unwrap();
+    assert!(s.positions.iter().chain(&s.velocities).all(|x| x.is_finite()));
+    assert_eq!(r.solve.steps, 1000);
+    assert!(s.max_strain(&model) < 0.05, "strain {}", s.max_strain(&model));
+}
+
+/// 8 × 8 vertices, structural springs of 1e6 N/m, one corner pinned.
+fn stiff_cloth() -> Model {
+    let mut spec = ClothSpec::grid(GridSpec::new(1.0, 1.0, 8, 8));
+    spec.stiffness.structural = Stiffness::PerSpring(1e6);
+    spec.pins = vec![PinSpec::fixed(PinSelector::Corners(vec![Corner::I0J0]))];
+    ModelBuilder::new().cloth(spec).build().unwrap()
 }
 
 fn err_text(model: &Model, integ: Integrator) -> String {

@@ -6,7 +6,7 @@ use super::SceneFiles;
 use super::convert::{Failure, SceneSize, field, rotation_degrees, v3};
 use super::schema::*;
 use crate::mesh::{MAX_COORDINATE, cloth_mesh};
-use drape::{ClothSpec, Corner, Damping, GridSpec, Keyframe, MassSpec, PinMotion, PinSelector, PinSpec, Stiffness, StiffnessSet};
+use drape::{ClothSpec, Corner, Damping, GridSpec, Keyframe, MassSpec, Material, PinMotion, PinSelector, PinSpec, Stiffness, StiffnessSet};
 use glam::Vec3;
 
 /// A converted cloth, its size, and the warnings of its mesh repair.
@@ -73,14 +73,18 @@ pub fn cloth(c: &ClothSection, i: usize, files: &dyn SceneFiles) -> Result<Conve
         (None, None) => return Err(field(p, "expected a `grid = {...}` or a `mesh = \"file.obj\"` for the cloth's rest shape")),
     };
     spec.name = c.name.clone().unwrap_or_else(|| if i == 0 { "cloth".into() } else { format!("cloth{i}") });
+    if let Some(name) = &c.material {
+        let m = Material::parse(name).ok_or_else(|| field(format!("{p}.material"), format!("expected one of {}, got `{name}`", Material::names())))?;
+        spec = spec.with_material(m);
+    }
     spec.mass = match (c.mass, c.density) {
         (Some(_), Some(_)) => return Err(field(format!("{p}.density"), "expected either `mass` (kg) or `density` (kg/m²), not both")),
         (Some(kg), None) => MassSpec::Total(kg),
         (None, Some(d)) => MassSpec::AreaDensity(d),
-        (None, None) => MassSpec::default(),
+        (None, None) => spec.mass,
     };
     if let Some(s) = &c.stiffness {
-        let d = StiffnessSet::default();
+        let d = spec.stiffness;
         let value = |x: Option<f32>, default: Stiffness| {
             let default = match default {
                 Stiffness::Modulus(k) | Stiffness::PerSpring(k) => k,
@@ -94,7 +98,7 @@ pub fn cloth(c: &ClothSection, i: usize, files: &dyn SceneFiles) -> Result<Conve
         spec.stiffness = StiffnessSet { structural: value(s.structural, d.structural), shear: value(s.shear, d.shear), bend: value(s.bend, d.bend) };
     }
     if let Some(s) = &c.damping {
-        let d = Damping::default();
+        let d = spec.damping;
         spec.damping = Damping { structural: s.structural.unwrap_or(d.structural), shear: s.shear.unwrap_or(d.shear), bend: s.bend.unwrap_or(d.bend) };
     }
     spec.initial_velocity = v3(c.velocity, Vec3::ZERO);

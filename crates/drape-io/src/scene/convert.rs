@@ -110,6 +110,11 @@ pub fn convert(file: &SceneFile, files: &dyn SceneFiles) -> Result<Converted, Fa
     Ok(Converted { builder, solver, timing, size, warnings })
 }
 
+/// The most conjugate gradient iterations per step a scene may ask for: far
+/// beyond what a converging solve needs (a few hundred), short of a step that
+/// seems to hang.
+const MAX_ITERATIONS: u32 = 100_000;
+
 fn simulation(s: &SimulationSection) -> Result<(SolverSettings, Timing), Failure> {
     let mut solver = SolverSettings::default();
     if let Some(name) = &s.integrator {
@@ -127,6 +132,18 @@ fn simulation(s: &SimulationSection) -> Result<(SolverSettings, Timing), Failure
             return Err(field("simulation.collision_passes", "expected at least 1 pass, got 0"));
         }
         solver.collision_passes = n;
+    }
+    if let Some(x) = s.tolerance {
+        if !(x > 0.0 && x < 1.0) {
+            return Err(field("simulation.tolerance", format!("expected a relative residual between 0 and 1 (exclusive), such as 1e-3, got {x}")));
+        }
+        solver.implicit.tolerance = x;
+    }
+    if let Some(n) = s.max_iterations {
+        if !(1..=MAX_ITERATIONS).contains(&n) {
+            return Err(field("simulation.max_iterations", format!("expected 1 to {MAX_ITERATIONS} iterations per step, got {n}")));
+        }
+        solver.implicit.max_iterations = n;
     }
     let mut t = Timing::default();
     if let Some(fps) = s.fps {

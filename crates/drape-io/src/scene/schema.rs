@@ -32,7 +32,7 @@ pub struct SceneFile {
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SimulationSection {
-    /// explicit-euler | symplectic-euler | verlet | rk4.
+    /// explicit-euler | symplectic-euler | verlet | rk4 | backward-euler.
     pub integrator: Option<String>,
     /// Output frames per second [1/s].
     pub fps: Option<f32>,
@@ -44,6 +44,10 @@ pub struct SimulationSection {
     pub max_stretch: Option<f32>,
     /// Sweeps of the cloth–object response per step.
     pub collision_passes: Option<u32>,
+    /// Implicit integrators: relative residual at which the linear solve stops.
+    pub tolerance: Option<f32>,
+    /// Implicit integrators: conjugate gradient iterations per step at most.
+    pub max_iterations: Option<u32>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -72,6 +76,9 @@ pub struct ClothSection {
     pub mass: Option<f32>,
     /// Area density [kg/m²].
     pub density: Option<f32>,
+    /// A fabric preset (cotton | silk | denim | jersey): density, stiffness
+    /// and damping, each overridden by the fields given.
+    pub material: Option<String>,
     pub stiffness: Option<StiffnessSection>,
     pub damping: Option<DampingSection>,
     /// Initial velocity [m/s].

@@ -136,7 +136,7 @@ fn non_finite_numbers_are_refused() {
 
 #[test]
 fn scene_level_choices_are_checked() {
-    assert_eq!(error("[simulation]\nintegrator = \"leapfrog\"\n"), "s.toml:2:14: simulation.integrator: expected one of explicit-euler, symplectic-euler, verlet, rk4, got `leapfrog`");
+    assert_eq!(error("[simulation]\nintegrator = \"leapfrog\"\n"), "s.toml:2:14: simulation.integrator: expected one of explicit-euler, symplectic-euler, verlet, rk4, backward-euler, got `leapfrog`");
     assert_eq!(error("[simulation]\nsubsteps = 0\n"), "s.toml:2:12: simulation.substeps: expected at least 1 step per frame, got 0");
     assert_eq!(error("[simulation]\nfps = 0\n"), "s.toml:2:7: simulation.fps: expected a positive number of frames per second, got 0");
     assert_eq!(error(""), "s.toml:1:1: cloth: expected at least one cloth, got none");
@@ -209,4 +209,32 @@ fn time_steps_and_lengths_out_of_range_are_refused() {
     assert_eq!(e, "s.toml:2:18: cloth[0].grid.width: expected at most 1e5 m in magnitude (drape works in metres), got 1e30");
     let e = error("[[cloth]]\ngrid = { width = 1, height = 1.0, nx = 4, ny = 4, origin = [0, -2e5, 0] }\n");
     assert!(e.starts_with("s.toml:2:60: cloth[0].grid.origin: expected at most 1e5 m"), "{e}");
+}
+
+#[test]
+fn implicit_solve_controls_and_materials_are_read_and_checked() {
+    let s = load(&format!("[simulation]\nintegrator = \"backward-euler\"\ntolerance = 1e-4\nmax_iterations = 50\n{GRID}material = \"denim\"\ndensity = 0.5\n")).unwrap();
+    assert_eq!(s.solver.integrator, drape::Integrator::BACKWARD_EULER);
+    assert_eq!((s.solver.implicit.tolerance, s.solver.implicit.max_iterations), (1e-4, 50));
+    // The preset's stiffness, the density given instead of the preset's.
+    let denim = drape::Material::DENIM;
+    let stiffest = (0..s.model.springs().len()).map(|i| s.model.springs().stiffness[i]).fold(0.0f32, f32::max);
+    let from_default = load(GRID).unwrap();
+    let default_stiffest = (0..from_default.model.springs().len()).map(|i| from_default.model.springs().stiffness[i]).fold(0.0f32, f32::max);
+    let drape::Stiffness::Modulus(y) = denim.stiffness.structural else { panic!("a modulus") };
+    assert!((stiffest / default_stiffest - y / 500.0).abs() < 1e-3 * y / 500.0, "{stiffest} vs {default_stiffest}");
+    assert!((s.model.total_mass() - 0.5 * 2.0).abs() < 1e-5);
+    for (text, field, expected) in [
+        ("tolerance = 0", "simulation.tolerance", "between 0 and 1"),
+        ("tolerance = -1e-3", "simulation.tolerance", "between 0 and 1"),
+        ("tolerance = nan", "simulation.tolerance", "finite number"),
+        ("tolerance = 1.5", "simulation.tolerance", "between 0 and 1"),
+        ("max_iterations = 0", "simulation.max_iterations", "expected 1 to 100000"),
+        ("max_iterations = 100001", "simulation.max_iterations", "expected 1 to 100000"),
+    ] {
+        let e = error(&format!("[simulation]\n{text}\n{GRID}"));
+        assert!(e.starts_with("s.toml:2:") && e.contains(field) && e.contains(expected), "{text}: {e}");
+    }
+    let e = error(&format!("{GRID}material = \"wool\"\n"));
+    assert!(e.contains("cloth[0].material") && e.contains("cotton, silk, denim, jersey") && e.contains("`wool`"), "{e}");
 }

@@ -9,6 +9,10 @@
 //! (0, −0.35, −0.45), radius 0.3, vertex-only closest-point response.
 //! Scene 2: pinned at grid (N/2 − N/8, N/2) and (N/2 + N/8, N/2), no sphere.
 //!
+//! Scene 3 ("stiff drape", not a peer scene): scene 1 with membrane,
+//! shear and bend moduli [N/m] given (default 2e4, 2e3, 20: stiff woven
+//! fabric), for the implicit integrator.
+//!
 //! Shared by `benches/step.rs` and `examples/peer_scene.rs` (through `#[path]`).
 #![allow(dead_code)]
 
@@ -52,7 +56,20 @@ pub fn pinned(n: u32, scene: u32) -> Vec<u32> {
     }
 }
 
+/// Scene 3: scene 1's cloth and sphere with the given moduli [N/m].
+pub fn stiff_drape(n: u32, membrane: f32, shear: f32, bend: f32) -> Model {
+    let mut m = scene_builder(1, n, Marbles::Off);
+    m.0.stiffness = StiffnessSet { structural: Stiffness::Modulus(membrane), shear: Stiffness::Modulus(shear), bend: Stiffness::Modulus(bend) };
+    m.0.damping = Damping::default();
+    finish(m)
+}
+
 pub fn model(scene: u32, n: u32, marbles: Marbles) -> Model {
+    finish(scene_builder(scene, n, marbles))
+}
+
+/// The cloth, the rest of the scene, and the marbles, to be built by [`finish`].
+fn scene_builder(scene: u32, n: u32, marbles: Marbles) -> (ClothSpec, ModelBuilder, Marbles) {
     let mut grid = GridSpec::new(1.0, 1.0, n, n);
     grid.origin = Vec3::new(-0.5, -0.5, 0.0);
     grid.u = Vec3::X;
@@ -67,18 +84,20 @@ pub fn model(scene: u32, n: u32, marbles: Marbles) -> Model {
     let z = 0.05 * std::f32::consts::SQRT_2;
     spec.damping = Damping { structural: z, shear: z, bend: z };
     spec.pins = vec![PinSpec::fixed(PinSelector::Vertices(pinned(n, scene)))];
-    let mut b = ModelBuilder::new()
-        .forces(ForceParams { gravity: Vec3::new(0.0, 0.0, -9.81), drag: 0.2, ..ForceParams::default() })
-        .cloth(spec);
+    let mut b = ModelBuilder::new().forces(ForceParams { gravity: Vec3::new(0.0, 0.0, -9.81), drag: 0.2, ..ForceParams::default() });
     if scene == 1 {
         let ball = Collider::fixed("ball", Shape::Sphere { radius: SPHERE_RADIUS }, Pose::at(SPHERE_CENTRE), Response::Slide, "collider[0]")
             .expect("the benchmark sphere is valid");
         b = b.collider(ball);
     }
+    (spec, b, marbles)
+}
+
+fn finish((spec, b, marbles): (ClothSpec, ModelBuilder, Marbles)) -> Model {
     let settings = match marbles {
         Marbles::Off => None,
         Marbles::BackUp => Some(MarbleSettings::default()),
         Marbles::Separate => Some(MarbleSettings::default().with_response(MarbleResponse::Separate { iterations: MarbleResponse::DEFAULT_SEPARATE_ITERATIONS })),
     };
-    b.self_collision(settings).build().expect("the benchmark scenes are valid")
+    b.cloth(spec).self_collision(settings).build().expect("the benchmark scenes are valid")
 }

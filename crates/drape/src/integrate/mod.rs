@@ -10,6 +10,7 @@
 //! `pub(super) const REGISTRATION: Registration`, its `mod` line, and its
 //! line in [`REGISTRY`].
 
+mod backward_euler;
 mod explicit_euler;
 mod position_verlet;
 mod rk4;
@@ -19,8 +20,10 @@ use crate::collide::{ContactQuery, ContactStats};
 use crate::forces::{ForceLayout, Forces, Inputs};
 use crate::guard::Checked;
 use crate::model::Model;
+use crate::solver::SolverSettings;
 use crate::state::State;
 use glam::Vec3;
+use std::time::Duration;
 
 /// Every integrator, in the order messages list them.
 const REGISTRY: &[&Registration] = &[
@@ -28,6 +31,7 @@ const REGISTRY: &[&Registration] = &[
     &symplectic_euler::REGISTRATION,
     &position_verlet::REGISTRATION,
     &rk4::REGISTRATION,
+    &backward_euler::REGISTRATION,
 ];
 
 /// What an integrator tells the registry about itself.
@@ -37,7 +41,7 @@ pub(crate) struct Registration {
     /// Other names accepted when parsing.
     aliases: &'static [&'static str],
     /// Builds its stepper (and the layouts it derives) for a model.
-    build: fn(&Model) -> Box<dyn TimeStepper>,
+    build: fn(&Model, &SolverSettings) -> Box<dyn TimeStepper>,
 }
 
 /// Which integration scheme advances the state: a handle to one registered
@@ -59,6 +63,11 @@ impl Integrator {
     pub const POSITION_VERLET: Integrator = Integrator(&position_verlet::REGISTRATION);
     /// Classical fourth-order Runge–Kutta: four force evaluations per step.
     pub const RK4: Integrator = Integrator(&rk4::REGISTRATION);
+    /// Backward Euler, linearised once per step and solved by conjugate
+    /// gradients ([`ImplicitSettings`]). First order and unconditionally
+    /// stable: steps of a frame at real fabric stiffness, at the price of
+    /// numerical damping that grows with the step.
+    pub const BACKWARD_EULER: Integrator = Integrator(&backward_euler::REGISTRATION);
 
     /// Every registered integrator.
     pub fn all() -> impl Iterator<Item = Integrator> {
@@ -79,8 +88,14 @@ impl Integrator {
         self.0.name
     }
 
-    pub(crate) fn build(self, model: &Model) -> Box<dyn TimeStepper> {
-        (self.0.build)(model)
+    pub(crate) fn build(self, model: &Model, settings: &SolverSettings) -> Box<dyn TimeStepper> {
+        (self.0.build)(model, settings)
+    }
+
+    /// True when the integrator solves a linear system per step (and so
+    /// reads [`ImplicitSettings`] and reports [`SolveStats`]).
+    pub fn is_implicit(self) -> bool {
+        self == Integrator::BACKWARD_EULER
     }
 }
 
@@ -156,6 +171,62 @@ pub(crate) struct Advanced {
     pub contacts: Option<ContactStats>,
     /// The guard's checks it made on the way; `None` leaves them all to the guard.
     pub checked: Option<Checked>,
+    /// How its linear solve went, for an implicit integrator.
+    pub solve: Option<SolveStats>,
+    /// Wall time of that solve, for the profile.
+    pub solve_time: Duration,
+}
+
+/// How an implicit integrator solves the linear system of each step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ImplicitSettings {
+    /// Conjugate gradients stop when the residual's norm is at most this
+    /// fraction of the larger of the right-hand side's norm and the weight's
+    /// impulse over the step (so that a cloth at rest, whose right-hand side
+    /// is near 0, does not chase rounding). Dimensionless; default 1e-3: the
+    /// stretch of stiff fabric then converges to well under its 1 % scale.
+    pub tolerance: f32,
+    /// At most this many iterations per step; a step that stops here above
+    /// the tolerance is counted in [`SolveStats::unconverged`]. Default 1000:
+    /// room for the few hundred a stiff 128 × 128 cloth takes at frame-sized
+    /// steps (BENCHMARKS.md), short of a step that seems to hang.
+    pub max_iterations: u32,
+}
+
+impl Default for ImplicitSettings {
+    fn default() -> Self {
+        ImplicitSettings { tolerance: 1e-3, max_iterations: 1000 }
+    }
+}
+
+/// How the linear solves of implicit steps went (all zero for explicit integrators).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SolveStats {
+    /// Steps solved.
+    pub steps: u32,
+    /// Conjugate gradient iterations over those steps.
+    pub iterations: u64,
+    /// Most iterations of one step.
+    pub max_iterations: u32,
+    /// Largest relative residual at the end of a step's solve (see [`ImplicitSettings::tolerance`]).
+    pub max_residual: f32,
+    /// Steps whose solve stopped at the iteration cap above the tolerance.
+    pub unconverged: u32,
+}
+
+impl SolveStats {
+    /// Combines the solves of later steps into these.
+    pub fn merge(&mut self, later: &SolveStats) {
+        self.steps += later.steps;
+        self.iterations += later.iterations;
+        self.max_iterations = self.max_iterations.max(later.max_iterations);
+        self.max_residual = self.max_residual.max(later.max_residual);
+        self.unconverged += later.unconverged;
+    }
+    /// Mean iterations per step (0 without steps).
+    pub fn mean_iterations(&self) -> f64 {
+        if self.steps == 0 { 0.0 } else { self.iterations as f64 / self.steps as f64 }
+    }
 }
 
 /// The force evaluator of an explicit integrator and the accelerations it

@@ -6,11 +6,13 @@
 
 mod builder;
 mod mass;
+mod material;
 mod pins;
 mod spec;
 mod springs;
 
 pub use builder::ModelBuilder;
+pub use material::Material;
 pub use pins::PinGroup;
 pub use spec::*;
 pub use springs::Springs;

@@ -234,6 +234,11 @@ impl ClothSpec {
             initial_velocity: Vec3::ZERO,
         }
     }
+    /// This cloth made of `m`: its density, stiffness and damping.
+    pub fn with_material(mut self, m: super::Material) -> Self {
+        (self.mass, self.stiffness, self.damping) = (m.mass(), m.stiffness, m.damping);
+        self
+    }
     pub fn with_pins(mut self, pins: Vec<PinSpec>) -> Self {
         self.pins = pins;
         self

@@ -13,7 +13,7 @@ use glam::Vec3;
 use sink::AdvanceSink;
 
 pub(super) const REGISTRATION: Registration =
-    Registration { name: "symplectic-euler", aliases: &["semi-implicit-euler"], build: |m| Box::new(SymplecticEuler::new(m)) };
+    Registration { name: "symplectic-euler", aliases: &["semi-implicit-euler"], build: |m, _| Box::new(SymplecticEuler::new(m)) };
 
 #[derive(Debug, Clone)]
 struct SymplecticEuler {
@@ -43,7 +43,7 @@ impl TimeStepper for SymplecticEuler {
         let tally = self.forces.run(step.model, at, &sink, start, &mut self.v_next);
         std::mem::swap(&mut state.positions, start);
         std::mem::swap(&mut state.velocities, &mut self.v_next);
-        Advanced { contacts: Some(tally.contacts), checked: Some(Checked { non_finite: tally.non_finite, overstretched_at_start: tally.overstretched }) }
+        Advanced { contacts: Some(tally.contacts), checked: Some(Checked { non_finite: tally.non_finite, overstretched_at_start: tally.overstretched }), ..Advanced::default() }
     }
     fn layout(&self) -> &ForceLayout {
         self.forces.layout()

@@ -1,0 +1,133 @@
+//! Backward (implicit) Euler, linearised once per step (Baraff & Witkin
+//! 1998): (M − h·∂f/∂v − h²·∂f/∂x)·Δv = h·(f₀ + h·∂f/∂x·v₀), then
+//! v' = v + Δv, x' = x + h·v'. The springs' Jacobians, their transverse
+//! part clamped ([`system`]), and the drag's make the matrix symmetric
+//! positive definite, so the step is stable at any length; what a long step
+//! costs is numerical damping, not a blow-up. The system is solved by
+//! conjugate gradients with a block Jacobi preconditioner; kinematic
+//! vertices (pins, held) are filtered out with Δv = 0, their velocity over
+//! the step being set by the solver beforehand. The aerodynamic force is
+//! taken explicitly. Contacts are resolved afterwards by the solver, on the
+//! end-of-step positions, as for the other integrators.
+
+mod system;
+
+use super::{Advanced, Registration, SolveStats, Step, TimeStepper};
+use crate::forces::{ForceLayout, Forces, Inputs};
+use crate::model::Model;
+use crate::parallel;
+use crate::solver::SolverSettings;
+use crate::state::State;
+use glam::Vec3;
+use system::{CHUNK, Rows};
+
+pub(super) const REGISTRATION: Registration =
+    Registration { name: "backward-euler", aliases: &["implicit-euler", "implicit"], build: |m, s| Box::new(BackwardEuler::new(m, s)) };
+
+#[derive(Debug, Clone)]
+struct BackwardEuler {
+    forces: Forces,
+    tolerance: f32,
+    max_iterations: u32,
+    /// Forces at the start of the step [N].
+    f0: Vec<Vec3>,
+    rows: Vec<Rows>,
+    /// Search direction and A times it.
+    p: Vec<Vec3>,
+    q: Vec<Vec3>,
+    /// Per chunk: its part of p·q.
+    pq: Vec<f64>,
+}
+
+impl BackwardEuler {
+    fn new(model: &Model, settings: &SolverSettings) -> Self {
+        let n = model.vertex_count();
+        let rows = Rows::for_model(model);
+        BackwardEuler {
+            forces: Forces::new(model),
+            tolerance: settings.implicit.tolerance,
+            max_iterations: settings.implicit.max_iterations,
+            f0: vec![Vec3::ZERO; n],
+            pq: vec![0.0; rows.len()],
+            rows,
+            p: vec![Vec3::ZERO; n],
+            q: vec![Vec3::ZERO; n],
+        }
+    }
+
+    /// The rows' two sums, added in chunk order.
+    fn sums(&self) -> [f64; 2] {
+        self.rows.iter().fold([0.0; 2], |a, r| [a[0] + r.sums[0], a[1] + r.sums[1]])
+    }
+
+    /// Sets p = z + β·p (β = 0: p = z).
+    fn next_direction(&mut self, beta: f32) {
+        let rows = &self.rows;
+        parallel::for_each_chunk(&mut self.p, CHUNK, |first, ps| {
+            let z = &rows[first / CHUNK].z;
+            if beta == 0.0 {
+                ps.copy_from_slice(z);
+            } else {
+                for (p, z) in ps.iter_mut().zip(z) {
+                    *p = *z + beta * *p;
+                }
+            }
+        });
+    }
+
+    /// Conjugate gradients from Δv = 0 on the assembled rows, until
+    /// |r| ≤ tolerance·`scale` [N·s]; Δv ends in the rows' `x`.
+    fn solve(&mut self, scale: f64) -> SolveStats {
+        parallel::for_each_item(&mut self.rows, |_, r| r.start());
+        let [mut rz, mut rr] = self.sums();
+        self.next_direction(0.0);
+        let goal = self.tolerance as f64 * scale;
+        let mut iterations = 0;
+        while rr.sqrt() > goal && iterations < self.max_iterations {
+            let (rows, p) = (&self.rows, &self.p);
+            parallel::for_each_chunk_with(&mut self.q, CHUNK, &mut self.pq, |k, q, pq| *pq = rows[k].times(p, q));
+            let pq: f64 = self.pq.iter().sum();
+            // A is positive definite; anything else is a breakdown (non-finite input).
+            if !(pq > 0.0) {
+                break;
+            }
+            let alpha = (rz / pq) as f32;
+            let (p, q) = (&self.p, &self.q);
+            parallel::for_each_item(&mut self.rows, |_, r| r.update(alpha, p, q));
+            let [rz_next, rr_next] = self.sums();
+            iterations += 1;
+            rr = rr_next;
+            self.next_direction((rz_next / rz) as f32);
+            rz = rz_next;
+        }
+        let residual = if scale > 0.0 { (rr.sqrt() / scale) as f32 } else { 0.0 };
+        let converged = rr.sqrt() <= goal;
+        SolveStats { steps: 1, iterations: iterations as u64, max_iterations: iterations, max_residual: residual, unconverged: !converged as u32 }
+    }
+}
+
+impl TimeStepper for BackwardEuler {
+    fn advance(&mut self, step: &Step, state: &mut State, start: &mut Vec<Vec3>) -> Advanced {
+        let clock = std::time::Instant::now();
+        let (model, h) = (step.model, step.dt);
+        start.copy_from_slice(&state.positions);
+        let (x, v) = (&state.positions, &state.velocities);
+        self.forces.compute(model, Inputs { x, v, inv_mass: step.inv_mass, stretch2: None }, &mut self.f0);
+        let f0 = &self.f0;
+        parallel::for_each_item(&mut self.rows, |_, r| r.assemble(model, step.inv_mass, h, x, v, f0));
+        let [bb, mm] = self.sums();
+        // The weight's impulse over the step: the scale of a cloth at rest, whose b is near 0.
+        let weight = h as f64 * model.forces().gravity.length() as f64 * mm.sqrt();
+        let solve = self.solve(bb.sqrt().max(weight));
+        parallel::for_each_chunk2_with(&mut state.positions, &mut state.velocities, CHUNK, &mut self.rows, |_, xs, vs, r| {
+            for ((x, v), dv) in xs.iter_mut().zip(vs.iter_mut()).zip(&r.x) {
+                *v += *dv;
+                *x += h * *v;
+            }
+        });
+        Advanced { solve: Some(solve), solve_time: clock.elapsed(), ..Advanced::default() }
+    }
+    fn layout(&self) -> &ForceLayout {
+        self.forces.layout()
+    }
+}

@@ -1,0 +1,185 @@
+//! The linear system of one backward Euler step, A·Δv = b, as rows of
+//! vertex blocks, cut into fixed chunks of vertices so that every product
+//! and sum is made in the same order whatever the thread count.
+//!
+//! For a spring from i to j with direction n, length l, rest length l₀,
+//! stiffness k and dashpot c, the force on i is linearised as
+//! G·(x_j − x_i) + c·n·nᵀ·(v_j − v_i), with the stiffness Jacobian
+//! G = k·n·nᵀ + α·(I − n·nᵀ) and α = k·max(0, 1 − l₀/l): the transverse
+//! term of a compressed spring is negative and is clamped to 0 (Choi & Ko
+//! 2002), which keeps A symmetric positive definite. The coupling block of
+//! i and j is B = h·c·n·nᵀ + h²·G = β·n·nᵀ + γ·I.
+
+use crate::model::Model;
+use crate::spring_law::{inv_sqrt, length_squared};
+use glam::{Mat3, Vec3};
+
+/// Vertices per chunk: the unit of parallel work and of the sums' order.
+pub(super) const CHUNK: usize = 1024;
+
+/// The coupling block B = β·n·nᵀ + γ·I of one row entry.
+#[derive(Debug, Clone, Copy, Default)]
+struct Coupling {
+    n: Vec3,
+    beta: f32,
+    gamma: f32,
+}
+
+impl Coupling {
+    #[inline(always)]
+    fn times(&self, p: Vec3) -> Vec3 {
+        self.n * (self.beta * self.n.dot(p)) + self.gamma * p
+    }
+}
+
+/// The rows of one chunk of vertices, and the conjugate gradient vectors
+/// that belong to them.
+#[derive(Debug, Clone, Default)]
+pub(super) struct Rows {
+    /// First vertex of the chunk.
+    first: usize,
+    /// Where each row's entries start in `other`, `spring` and `coupling`; one more than rows.
+    offsets: Vec<u32>,
+    /// The vertex at the spring's other end.
+    other: Vec<u32>,
+    spring: Vec<u32>,
+    coupling: Vec<Coupling>,
+    /// A's diagonal blocks.
+    diag: Vec<Mat3>,
+    /// False for kinematic vertices (pinned or held).
+    free: Vec<bool>,
+    /// The block Jacobi preconditioner: the inverse diagonal blocks; zero
+    /// for kinematic vertices, whose Δv is 0 (the filter).
+    pub pre: Vec<Mat3>,
+    /// Right-hand side [N·s], 0 for kinematic vertices.
+    pub b: Vec<Vec3>,
+    /// Solution Δv [m/s], residual [N·s] and preconditioned residual.
+    pub x: Vec<Vec3>,
+    pub r: Vec<Vec3>,
+    pub z: Vec<Vec3>,
+    /// The chunk's part of the last pass's two sums.
+    pub sums: [f64; 2],
+}
+
+impl Rows {
+    /// Every chunk's rows: the springs of each vertex in spring order.
+    pub fn for_model(model: &Model) -> Vec<Rows> {
+        let n = model.vertex_count();
+        let s = model.springs();
+        let mut per_vertex: Vec<Vec<(u32, u32)>> = vec![Vec::new(); n];
+        for k in 0..s.len() {
+            per_vertex[s.a[k] as usize].push((k as u32, s.b[k]));
+            per_vertex[s.b[k] as usize].push((k as u32, s.a[k]));
+        }
+        (0..n.div_ceil(CHUNK))
+            .map(|c| {
+                let first = c * CHUNK;
+                let len = CHUNK.min(n - first);
+                let mut rows = Rows { first, offsets: vec![0], ..Rows::default() };
+                for links in &per_vertex[first..first + len] {
+                    for &(k, j) in links {
+                        rows.spring.push(k);
+                        rows.other.push(j);
+                    }
+                    rows.offsets.push(rows.other.len() as u32);
+                }
+                rows.coupling = vec![Coupling::default(); rows.other.len()];
+                for v in [&mut rows.b, &mut rows.x, &mut rows.r, &mut rows.z] {
+                    *v = vec![Vec3::ZERO; len];
+                }
+                rows.diag = vec![Mat3::ZERO; len];
+                rows.pre = vec![Mat3::ZERO; len];
+                rows.free = vec![false; len];
+                rows
+            })
+            .collect()
+    }
+
+    pub fn len(&self) -> usize {
+        self.b.len()
+    }
+
+    /// Fills A and b = h·f₀ + h²·K·v₀ for the step of `h` seconds from `x`, `v`
+    /// with forces `f` [N]; vertices with `inv_mass` 0 are kinematic. Sums
+    /// b·b and the free vertices' Σm² [kg²].
+    pub fn assemble(&mut self, model: &Model, inv_mass: &[f32], h: f32, x: &[Vec3], v: &[Vec3], f: &[Vec3]) {
+        let s = model.springs();
+        let drag = model.forces().drag;
+        let h2 = h * h;
+        self.sums = [0.0; 2];
+        for r in 0..self.len() {
+            let i = self.first + r;
+            let mut diag = Mat3::from_diagonal(Vec3::splat(model.mass()[i] * h.mul_add(drag, 1.0)));
+            let mut rhs = h * f[i];
+            for e in self.offsets[r] as usize..self.offsets[r + 1] as usize {
+                let (j, k) = (self.other[e] as usize, self.spring[e] as usize);
+                let d = x[j] - x[i];
+                let inv = inv_sqrt(length_squared(d.to_array()));
+                let n = d * inv;
+                let stiffness = s.stiffness[k];
+                let alpha = if inv > 0.0 { stiffness * (1.0 - s.rest[k] * inv).max(0.0) } else { 0.0 };
+                let (along, gamma) = (h2 * (stiffness - alpha), h2 * alpha);
+                let c = Coupling { n, beta: h.mul_add(s.damping[k], along), gamma };
+                let u = v[j] - v[i];
+                rhs += n * (along * n.dot(u)) + gamma * u;
+                diag += Mat3::from_cols(n * n.x, n * n.y, n * n.z) * c.beta + Mat3::from_diagonal(Vec3::splat(gamma));
+                self.coupling[e] = c;
+            }
+            let free = inv_mass[i] != 0.0;
+            self.free[r] = free;
+            self.diag[r] = diag;
+            self.pre[r] = if free { diag.inverse() } else { Mat3::ZERO };
+            self.b[r] = if free { rhs } else { Vec3::ZERO };
+            if free {
+                self.sums[0] += rhs.length_squared() as f64;
+                self.sums[1] += (model.mass()[i] as f64).powi(2);
+            }
+        }
+    }
+
+    /// q = A·p on this chunk's rows (0 on kinematic rows); returns p·q over them.
+    pub fn times(&self, p: &[Vec3], q: &mut [Vec3]) -> f64 {
+        let mut dot = 0.0f64;
+        for (r, q) in q.iter_mut().enumerate() {
+            if !self.free[r] {
+                *q = Vec3::ZERO;
+                continue;
+            }
+            let i = self.first + r;
+            let mut y = self.diag[r] * p[i];
+            for e in self.offsets[r] as usize..self.offsets[r + 1] as usize {
+                y -= self.coupling[e].times(p[self.other[e] as usize]);
+            }
+            *q = y;
+            dot += p[i].dot(y) as f64;
+        }
+        dot
+    }
+
+    /// The chunk's part of x += α·p, r −= α·q, z = P·r; sums r·z and r·r.
+    pub fn update(&mut self, alpha: f32, p: &[Vec3], q: &[Vec3]) {
+        let (mut rz, mut rr) = (0.0f64, 0.0f64);
+        for k in 0..self.len() {
+            let i = self.first + k;
+            self.x[k] += alpha * p[i];
+            self.r[k] -= alpha * q[i];
+            self.z[k] = self.pre[k] * self.r[k];
+            rz += self.r[k].dot(self.z[k]) as f64;
+            rr += self.r[k].length_squared() as f64;
+        }
+        self.sums = [rz, rr];
+    }
+
+    /// Starts the iteration from Δv = 0: r = b, z = P·b; sums r·z and r·r.
+    pub fn start(&mut self) {
+        let (mut rz, mut rr) = (0.0f64, 0.0f64);
+        for k in 0..self.len() {
+            self.x[k] = Vec3::ZERO;
+            self.r[k] = self.b[k];
+            self.z[k] = self.pre[k] * self.r[k];
+            rz += self.r[k].dot(self.z[k]) as f64;
+            rr += self.r[k].length_squared() as f64;
+        }
+        self.sums = [rz, rr];
+    }
+}
