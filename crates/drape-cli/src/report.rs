@@ -133,12 +133,13 @@ impl RunStats {
         let s = &self.solve;
         if s.steps > 0 {
             out.push(format!(
-                "linear solve: {:.1} conjugate gradient iterations per step (at most {}), largest final residual {:.2e}, {} of {} steps stopped at the iteration cap",
+                "linear solve: {:.1} conjugate gradient iterations per step (at most {}), largest final residual {:.2e}, {} of {} steps stopped at the iteration cap; at most {} vertices held on colliders by the solve",
                 s.mean_iterations(),
                 s.max_iterations,
                 s.max_residual,
                 s.unconverged,
-                s.steps
+                s.steps,
+                s.contacts
             ));
         }
         if self.colliders {

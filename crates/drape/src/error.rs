@@ -70,6 +70,9 @@ pub enum StepError {
     /// A [`crate::Control`] that does not fit the model.
     #[error("control: {0}")]
     InvalidControl(String),
+    /// Solver settings out of their range (an implicit integrator's tolerance or iteration cap).
+    #[error("solver settings: {0}")]
+    InvalidSettings(String),
     /// A time step that is not a positive finite number.
     #[error("time step must be a positive finite number of seconds, got {0}")]
     InvalidTimeStep(f32),
@@ -77,7 +80,7 @@ pub enum StepError {
 
 /// The hint the guard gives for an unstable spring system.
 pub(crate) const BLOWUP_HINT: &str =
-    "use a smaller time step (more substeps per frame), more damping, softer springs, or the backward-euler integrator (stable at any step)";
+    "use a smaller time step (more substeps per frame), more damping, softer springs, or (with an explicit integrator) backward-euler";
 
 /// The worker threads of a solver could not be started.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -20,8 +20,8 @@ pub struct Profile {
     /// Spring, gravity, drag and wind forces and the integration; with
     /// symplectic Euler also the cloth–object response, fused into the same pass.
     pub forces_and_integration: Duration,
-    /// The part of `forces_and_integration` an implicit integrator spends
-    /// assembling and solving its linear system.
+    /// The part of `forces_and_integration` an implicit integrator spends in
+    /// its steps (forces, assembly, contacts and the linear solve).
     pub linear_solve: Duration,
     /// The cloth–object response, when it runs as a pass of its own (the
     /// integrators other than symplectic Euler, and after the marbles moved vertices).

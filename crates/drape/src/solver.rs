@@ -134,7 +134,7 @@ impl Solver {
     pub fn step(&mut self, model: &Model, state: &mut State, control: &Control, dt: f32) -> Result<StepReport, StepError> {
         let pool = self.pool.clone();
         pool.run(|| {
-            control.check(model)?;
+            self.check(model, control)?;
             self.step_on_worker(model, state, control, dt)
         })
     }
@@ -150,7 +150,7 @@ impl Solver {
     pub fn steps(&mut self, model: &Model, state: &mut State, control: &Control, dt: f32, count: u32) -> Result<StepReport, StepError> {
         let pool = self.pool.clone();
         pool.run(|| {
-            control.check(model)?;
+            self.check(model, control)?;
             let mut total = StepReport::default();
             for _ in 0..count {
                 let r = self.step_on_worker(model, state, control, dt)?;
@@ -161,6 +161,15 @@ impl Solver {
             }
             Ok(total)
         })
+    }
+
+    /// The control fits the model, and the settings the integrator reads are in range.
+    fn check(&self, model: &Model, control: &Control) -> Result<(), StepError> {
+        control.check(model)?;
+        if self.settings.integrator.is_implicit() {
+            self.settings.implicit.check().map_err(StepError::InvalidSettings)?;
+        }
+        Ok(())
     }
 
     fn step_on_worker(&mut self, model: &Model, state: &mut State, control: &Control, dt: f32) -> Result<StepReport, StepError> {

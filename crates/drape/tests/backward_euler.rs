@@ -230,3 +230,36 @@ fn a_solve_that_does_not_converge_is_reported() {
     let r = Solver::new(&model, implicit(1e-3)).steps(&model, &mut s, &Control::NONE, 1.0 / 30.0, 10).unwrap();
     assert!(r.solve.unconverged == 0 && r.solve.max_residual <= 1e-3, "{:?}", r.solve);
 }
+
+/// A cloth dropped flat on the ground at 1/30 s steps comes to rest on it:
+/// held up by the solve's contact constraints, unstretched, none below it.
+#[test]
+fn a_cloth_dropped_on_the_ground_at_frame_steps_rests_on_it_unstretched() {
+    let grid = GridSpec { origin: Vec3::new(-0.5, 0.2, 0.5), ..GridSpec::new(1.0, 1.0, 20, 20) };
+    let cloth = ClothSpec::grid(grid).with_material(Material::COTTON);
+    let ground = Collider::fixed("ground", Shape::Plane, Pose::IDENTITY, Response::Friction(0.5), "collider[0]").unwrap();
+    let model = ModelBuilder::new().cloth(cloth).collider(ground).build().unwrap();
+    let mut s = State::new(&model);
+    let mut solver = Solver::new(&model, SolverSettings { integrator: Integrator::BACKWARD_EULER, ..SolverSettings::default() });
+    let mut last = StepReport::default();
+    for _ in 0..90 {
+        last = solver.step(&model, &mut s, &Control::NONE, 1.0 / 30.0).unwrap();
+        assert!(s.positions.iter().all(|p| p.y >= -1e-6), "a vertex below the ground");
+    }
+    assert_eq!(last.solve.contacts as usize, model.vertex_count(), "every vertex rests on the ground, held by the solve");
+    assert!(s.max_strain(&model) < 1e-3, "strain {}", s.max_strain(&model));
+    assert!(s.kinetic_energy(&model) < 1e-8, "kinetic {}", s.kinetic_energy(&model));
+}
+
+/// Out-of-range implicit settings are refused by the step, not run silently.
+#[test]
+fn bad_implicit_settings_are_refused() {
+    let model = ModelBuilder::new().cloth(ClothSpec::grid(GridSpec::new(1.0, 1.0, 4, 4))).build().unwrap();
+    for (tolerance, max_iterations) in [(f32::NAN, 10), (0.0, 10), (1.0, 10), (-1e-3, 10), (1e-3, 0)] {
+        let settings = SolverSettings { integrator: Integrator::BACKWARD_EULER, implicit: ImplicitSettings { tolerance, max_iterations }, ..SolverSettings::default() };
+        let mut s = State::new(&model);
+        let e = Solver::new(&model, settings).step(&model, &mut s, &Control::NONE, 0.01).unwrap_err();
+        assert!(matches!(e, StepError::InvalidSettings(_)), "{tolerance}, {max_iterations}: {e}");
+        assert_eq!(s, State::new(&model), "nothing stepped");
+    }
+}

@@ -15,6 +15,11 @@ const T: f32 = 2.0;
 /// `substeps` times per 1/30 s frame for `T`. Returns the centroid's
 /// displacement relative to the plane, and the unit down-slope direction.
 fn slide(theta: f32, mu: f32, substeps: u32, plane_velocity: Vec3) -> (Vec3, Vec3) {
+    slide_with(Integrator::SYMPLECTIC_EULER, theta, mu, substeps, plane_velocity)
+}
+
+/// [`slide`] with `integrator`.
+fn slide_with(integrator: Integrator, theta: f32, mu: f32, substeps: u32, plane_velocity: Vec3) -> (Vec3, Vec3) {
     let rot = Quat::from_rotation_x(theta);
     let (n, u, v) = (rot * Vec3::Y, rot * Vec3::X, rot * Vec3::NEG_Z);
     let mut grid = GridSpec::new(0.2, 0.2, 9, 9);
@@ -26,7 +31,7 @@ fn slide(theta: f32, mu: f32, substeps: u32, plane_velocity: Vec3) -> (Vec3, Vec
     let forces = ForceParams { drag: 0.0, ..ForceParams::default() };
     let model = ModelBuilder::new().cloth(cloth).collider(plane).forces(forces).build().unwrap();
     let mut state = State::new(&model);
-    let mut solver = Solver::new(&model, SolverSettings::default());
+    let mut solver = Solver::new(&model, SolverSettings { integrator, ..SolverSettings::default() });
     let clock = Clock::new(1.0 / 30.0, substeps);
     let frames = (T * 30.0).round() as u32;
     for _ in 0..frames {
@@ -82,4 +87,27 @@ fn friction_acts_in_the_frame_of_a_moving_plane() {
     // Stuck on a moving plane, the cloth rides along with it.
     let (stuck, _) = slide(theta, theta.tan() + 0.1, 400, along);
     assert!(stuck.length() < 1e-3, "stuck relative to the moving plane: {stuck}");
+}
+
+/// Backward Euler holds a resting cloth on the plane as a constraint of its
+/// solve and applies the friction bounded by the constraint's impulse: the
+/// same Coulomb rates at frame-sized steps (1, 2 and 8 per 1/30 s frame),
+/// where the explicit integrators blow up with this cloth.
+#[test]
+fn backward_euler_slides_and_sticks_by_coulomb_at_frame_steps() {
+    let be = Integrator::BACKWARD_EULER;
+    for (theta_deg, mu) in [(25.0f32, 0.35f32), (25.0, 0.0), (35.0, 0.5)] {
+        let theta = theta_deg.to_radians();
+        let exact = G * (theta.sin() - mu * theta.cos());
+        for substeps in [1, 2, 8] {
+            let (moved, down) = slide_with(be, theta, mu, substeps, Vec3::ZERO);
+            let a = 2.0 * moved.dot(down) / (T * T);
+            assert!((a - exact).abs() <= 0.05 * exact, "θ {theta_deg}°, μ {mu}, {substeps} substeps: {a} m/s² against {exact}");
+        }
+    }
+    for substeps in [1, 2, 8] {
+        let theta = 25.0f32.to_radians();
+        let (moved, _) = slide_with(be, theta, theta.tan() + 0.05, substeps, Vec3::ZERO);
+        assert!(moved.length() < 1e-3, "{substeps} substeps: the sticking cloth moved {} m", moved.length());
+    }
 }

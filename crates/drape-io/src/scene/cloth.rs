@@ -84,6 +84,12 @@ pub fn cloth(c: &ClothSection, i: usize, files: &dyn SceneFiles) -> Result<Conve
         (None, None) => spec.mass,
     };
     if let Some(s) = &c.stiffness {
+        if c.material.is_some() && s.model == StiffnessModel::PerSpring {
+            return Err(field(
+                format!("{p}.stiffness.model"),
+                "a material's stiffness is a set of moduli: with `material`, give the values to override as `model = \"modulus\"`",
+            ));
+        }
         let d = spec.stiffness;
         let value = |x: Option<f32>, default: Stiffness| {
             let default = match default {

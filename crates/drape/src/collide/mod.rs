@@ -27,7 +27,7 @@ mod sphere_block;
 pub use collider::Collider;
 pub use mesh::MeshShape;
 pub use pose::{ColliderMotion, Pose, PoseKeyframe};
-pub(crate) use respond::ContactQuery;
+pub(crate) use respond::{ContactQuery, Touch};
 pub use response::Response;
 pub use shape::{Projection, Shape};
 

@@ -135,6 +135,40 @@ impl<'m> ContactQuery<'m> {
     }
 }
 
+/// A surface a vertex rests on at the start of a step (see [`ContactQuery::touching`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Touch {
+    /// Unit outward normal (world) [-].
+    pub normal: Vec3,
+    /// The surface's velocity at the contact [m/s].
+    pub velocity: Vec3,
+    pub response: Response,
+}
+
+impl ContactQuery<'_> {
+    /// The nearest surface (of a collider grown by its thickness) within
+    /// `margin` [m] of the start-of-step position `s`, carried with its
+    /// collider to the end of the step; `None` when there is none.
+    pub fn touching(&self, s: Vec3, margin: f32) -> Option<Touch> {
+        let mut best: Option<(f32, Touch)> = None;
+        // With more colliders than the stack holds, the heap holds them all.
+        let on_stack = if self.heap.is_empty() { self.len } else { 0 };
+        for a in self.heap.iter().chain(self.stack.iter().flatten().take(on_stack)) {
+            let (c, f) = (a.collider, &a.frame);
+            let carried = f.carry(s);
+            let Some(proj) = c.shape().contact_local(f.local(carried), c.thickness() + margin) else { continue };
+            let gap = proj.distance - c.thickness();
+            if gap > margin || best.is_some_and(|(g, _)| g <= gap) {
+                continue;
+            }
+            let normal = f.rotate(proj.normal);
+            let surface = f.world(proj.point) + normal * c.thickness();
+            best = Some((gap, Touch { normal, velocity: f.surface_velocity(surface), response: a.response }));
+        }
+        best.map(|(_, t)| t)
+    }
+}
+
 /// Lanes of the blocks [`ContactQuery::candidates`] tests.
 pub(crate) const LANES: usize = crate::forces::LANES;
 

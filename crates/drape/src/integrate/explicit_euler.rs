@@ -6,7 +6,7 @@ use crate::state::State;
 use glam::Vec3;
 
 pub(super) const REGISTRATION: Registration =
-    Registration { name: "explicit-euler", aliases: &["euler"], build: |m, _| Box::new(ExplicitEuler(Accelerations::new(m))) };
+    Registration { name: "explicit-euler", aliases: &["euler"], implicit: false, build: |m, _| Box::new(ExplicitEuler(Accelerations::new(m))) };
 
 #[derive(Debug, Clone)]
 struct ExplicitEuler(Accelerations);

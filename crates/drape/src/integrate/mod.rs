@@ -40,6 +40,8 @@ pub(crate) struct Registration {
     name: &'static str,
     /// Other names accepted when parsing.
     aliases: &'static [&'static str],
+    /// It solves a linear system per step: reads [`ImplicitSettings`], reports [`SolveStats`].
+    implicit: bool,
     /// Builds its stepper (and the layouts it derives) for a model.
     build: fn(&Model, &SolverSettings) -> Box<dyn TimeStepper>,
 }
@@ -95,7 +97,7 @@ impl Integrator {
     /// True when the integrator solves a linear system per step (and so
     /// reads [`ImplicitSettings`] and reports [`SolveStats`]).
     pub fn is_implicit(self) -> bool {
-        self == Integrator::BACKWARD_EULER
+        self.0.implicit
     }
 }
 
@@ -173,7 +175,7 @@ pub(crate) struct Advanced {
     pub checked: Option<Checked>,
     /// How its linear solve went, for an implicit integrator.
     pub solve: Option<SolveStats>,
-    /// Wall time of that solve, for the profile.
+    /// Wall time of its step (forces, assembly and solve), for the profile.
     pub solve_time: Duration,
 }
 
@@ -191,6 +193,19 @@ pub struct ImplicitSettings {
     /// room for the few hundred a stiff 128 × 128 cloth takes at frame-sized
     /// steps (BENCHMARKS.md), short of a step that seems to hang.
     pub max_iterations: u32,
+}
+
+impl ImplicitSettings {
+    /// The settings a solver accepts: a tolerance in (0, 1) and at least one iteration.
+    pub fn check(&self) -> Result<(), String> {
+        if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
+            return Err(format!("implicit tolerance must be between 0 and 1 (exclusive), got {}", self.tolerance));
+        }
+        if self.max_iterations == 0 {
+            return Err("implicit max_iterations must be at least 1, got 0".into());
+        }
+        Ok(())
+    }
 }
 
 impl Default for ImplicitSettings {
@@ -212,6 +227,9 @@ pub struct SolveStats {
     pub max_residual: f32,
     /// Steps whose solve stopped at the iteration cap above the tolerance.
     pub unconverged: u32,
+    /// Most vertices of a step held on a collider's surface by the solve
+    /// (resting contacts, as constraints of the linear system).
+    pub contacts: u32,
 }
 
 impl SolveStats {
@@ -222,6 +240,7 @@ impl SolveStats {
         self.max_iterations = self.max_iterations.max(later.max_iterations);
         self.max_residual = self.max_residual.max(later.max_residual);
         self.unconverged += later.unconverged;
+        self.contacts = self.contacts.max(later.contacts);
     }
     /// Mean iterations per step (0 without steps).
     pub fn mean_iterations(&self) -> f64 {

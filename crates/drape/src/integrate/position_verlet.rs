@@ -7,7 +7,7 @@ use crate::state::State;
 use glam::Vec3;
 
 pub(super) const REGISTRATION: Registration =
-    Registration { name: "verlet", aliases: &["position-verlet"], build: |m, _| Box::new(PositionVerlet(Accelerations::new(m))) };
+    Registration { name: "verlet", aliases: &["position-verlet"], implicit: false, build: |m, _| Box::new(PositionVerlet(Accelerations::new(m))) };
 
 #[derive(Debug, Clone)]
 struct PositionVerlet(Accelerations);

@@ -6,7 +6,7 @@ use crate::model::Model;
 use crate::state::State;
 use glam::Vec3;
 
-pub(super) const REGISTRATION: Registration = Registration { name: "rk4", aliases: &[], build: |m, _| Box::new(Rk4::new(m)) };
+pub(super) const REGISTRATION: Registration = Registration { name: "rk4", aliases: &[], implicit: false, build: |m, _| Box::new(Rk4::new(m)) };
 
 /// Stages at t, t + dt/2, t + dt/2, t + dt, pins placed at each stage's
 /// time; `dx`/`dv` accumulate the weighted slopes.

@@ -2,12 +2,22 @@
 //! 1998): (M − h·∂f/∂v − h²·∂f/∂x)·Δv = h·(f₀ + h·∂f/∂x·v₀), then
 //! v' = v + Δv, x' = x + h·v'. The springs' Jacobians, their transverse
 //! part clamped ([`system`]), and the drag's make the matrix symmetric
-//! positive definite, so the step is stable at any length; what a long step
-//! costs is numerical damping, not a blow-up. The system is solved by
-//! conjugate gradients with a block Jacobi preconditioner; kinematic
-//! vertices (pins, held) are filtered out with Δv = 0, their velocity over
-//! the step being set by the solver beforehand. The aerodynamic force is
-//! taken explicitly. Contacts are resolved afterwards by the solver, on the
+//! positive definite: no spring stiffness or step length makes the linear
+//! step grow. What long steps cost is numerical damping, and artefacts where
+//! the cloth turns far within a step (one linearisation pulls each spring
+//! along its start-of-step direction: keep g·h² well under the edge length
+//! near pins). The aerodynamic force is explicit and bounds the step of a
+//! light cloth in strong wind.
+//!
+//! The system is solved by conjugate gradients with a block Jacobi
+//! preconditioner. Kinematic vertices (pins, held) are filtered out with
+//! Δv = 0, their velocity over the step being set by the solver beforehand.
+//! A free vertex resting on a collider at the start of the step and pressed
+//! into it is a filtered constraint too (Baraff & Witkin's §5): its normal
+//! velocity is the surface's, so the springs around it see it held up;
+//! after the solve its tangential velocity is slowed by its collider's
+//! response, Coulomb friction bounded by the normal impulse the constraint
+//! applied. Other contacts are resolved afterwards by the solver, on the
 //! end-of-step positions, as for the other integrators.
 
 mod system;
@@ -22,7 +32,7 @@ use glam::Vec3;
 use system::{CHUNK, Rows};
 
 pub(super) const REGISTRATION: Registration =
-    Registration { name: "backward-euler", aliases: &["implicit-euler", "implicit"], build: |m, s| Box::new(BackwardEuler::new(m, s)) };
+    Registration { name: "backward-euler", aliases: &["implicit-euler", "implicit"], implicit: true, build: |m, s| Box::new(BackwardEuler::new(m, s)) };
 
 #[derive(Debug, Clone)]
 struct BackwardEuler {
@@ -31,6 +41,8 @@ struct BackwardEuler {
     max_iterations: u32,
     /// Forces at the start of the step [N].
     f0: Vec<Vec3>,
+    /// Velocities at the start of the step [m/s].
+    v0: Vec<Vec3>,
     rows: Vec<Rows>,
     /// Search direction and A times it.
     p: Vec<Vec3>,
@@ -48,6 +60,7 @@ impl BackwardEuler {
             tolerance: settings.implicit.tolerance,
             max_iterations: settings.implicit.max_iterations,
             f0: vec![Vec3::ZERO; n],
+            v0: vec![Vec3::ZERO; n],
             pq: vec![0.0; rows.len()],
             rows,
             p: vec![Vec3::ZERO; n],
@@ -75,10 +88,17 @@ impl BackwardEuler {
         });
     }
 
-    /// Conjugate gradients from Δv = 0 on the assembled rows, until
-    /// |r| ≤ tolerance·`scale` [N·s]; Δv ends in the rows' `x`.
-    fn solve(&mut self, scale: f64) -> SolveStats {
-        parallel::for_each_item(&mut self.rows, |_, r| r.start());
+    /// Conjugate gradients from the prescribed velocity changes (contacts
+    /// moving with their surfaces, 0 elsewhere; `v0` the start-of-step
+    /// velocities) until |r| ≤ tolerance·`scale` [N·s]; Δv ends in the rows' `x`.
+    fn solve(&mut self, scale: f64, v0: &[Vec3], contacts: bool) -> SolveStats {
+        parallel::for_each_item(&mut self.rows, |_, r| r.prescribe(v0));
+        // Without contacts the prescribed Δv is 0, and so is A·Δv.
+        if contacts {
+            product_of_solution(&self.rows, &mut self.p, &mut self.q, &mut self.pq);
+        }
+        let q = contacts.then_some(&self.q[..]);
+        parallel::for_each_item(&mut self.rows, |_, r| r.start(q));
         let [mut rz, mut rr] = self.sums();
         self.next_direction(0.0);
         let goal = self.tolerance as f64 * scale;
@@ -102,8 +122,15 @@ impl BackwardEuler {
         }
         let residual = if scale > 0.0 { (rr.sqrt() / scale) as f32 } else { 0.0 };
         let converged = rr.sqrt() <= goal;
-        SolveStats { steps: 1, iterations: iterations as u64, max_iterations: iterations, max_residual: residual, unconverged: !converged as u32 }
+        SolveStats { steps: 1, iterations: iterations as u64, max_iterations: iterations, max_residual: residual, unconverged: !converged as u32, contacts: 0 }
     }
+}
+
+/// q = A·Δv, Δv being the rows' `x` (copied into `p`).
+fn product_of_solution(rows: &[Rows], p: &mut [Vec3], q: &mut [Vec3], pq: &mut [f64]) {
+    parallel::for_each_chunk(p, CHUNK, |first, p| rows[first / CHUNK].copy_solution(p));
+    let p: &[Vec3] = p;
+    parallel::for_each_chunk_with(q, CHUNK, pq, |k, q, pq| *pq = rows[k].times(p, q));
 }
 
 impl TimeStepper for BackwardEuler {
@@ -116,12 +143,26 @@ impl TimeStepper for BackwardEuler {
         let f0 = &self.f0;
         parallel::for_each_item(&mut self.rows, |_, r| r.assemble(model, step.inv_mass, h, x, v, f0));
         let [bb, mm] = self.sums();
+        let mut held = 0;
+        if let Some(query) = step.contacts {
+            parallel::for_each_item(&mut self.rows, |_, r| r.find_contacts(model, query, h, x, v, f0));
+            held = self.rows.iter().map(|r| r.contacts).sum();
+        }
         // The weight's impulse over the step: the scale of a cloth at rest, whose b is near 0.
         let weight = h as f64 * model.forces().gravity.length() as f64 * mm.sqrt();
-        let solve = self.solve(bb.sqrt().max(weight));
+        self.v0.clone_from(&state.velocities);
+        let v0 = std::mem::take(&mut self.v0);
+        let mut solve = self.solve(bb.sqrt().max(weight), &v0, held > 0);
+        self.v0 = v0;
+        solve.contacts = held;
+        // The constraint impulses of the contacts, for their friction.
+        if held > 0 {
+            product_of_solution(&self.rows, &mut self.p, &mut self.q, &mut self.pq);
+        }
+        let q = (held > 0).then_some(&self.q[..]);
         parallel::for_each_chunk2_with(&mut state.positions, &mut state.velocities, CHUNK, &mut self.rows, |_, xs, vs, r| {
-            for ((x, v), dv) in xs.iter_mut().zip(vs.iter_mut()).zip(&r.x) {
-                *v += *dv;
+            r.velocities(model, q, vs);
+            for (x, v) in xs.iter_mut().zip(vs.iter()) {
                 *x += h * *v;
             }
         });

@@ -10,12 +10,18 @@
 //! 2002), which keeps A symmetric positive definite. The coupling block of
 //! i and j is B = h·c·n·nᵀ + h²·G = β·n·nᵀ + γ·I.
 
+use crate::collide::{ContactQuery, Response, Touch};
 use crate::model::Model;
 use crate::spring_law::{inv_sqrt, length_squared};
 use glam::{Mat3, Vec3};
 
 /// Vertices per chunk: the unit of parallel work and of the sums' order.
 pub(super) const CHUNK: usize = 1024;
+
+/// A vertex this close to a surface at the start of a step rests on it [m]:
+/// well above the rounding of the response, which leaves vertices exactly
+/// on the surface, and well below a step's motion.
+pub(super) const CONTACT_MARGIN: f32 = 1e-4;
 
 /// The coupling block B = β·n·nᵀ + γ·I of one row entry.
 #[derive(Debug, Clone, Copy, Default)]
@@ -48,6 +54,11 @@ pub(super) struct Rows {
     diag: Vec<Mat3>,
     /// False for kinematic vertices (pinned or held).
     free: Vec<bool>,
+    /// The surface a free vertex rests on and presses into: its velocity
+    /// along the normal is the surface's (a filtered constraint).
+    contact: Vec<Option<Touch>>,
+    /// How many are.
+    pub contacts: u32,
     /// The block Jacobi preconditioner: the inverse diagonal blocks; zero
     /// for kinematic vertices, whose Δv is 0 (the filter).
     pub pre: Vec<Mat3>,
@@ -90,6 +101,7 @@ impl Rows {
                 rows.diag = vec![Mat3::ZERO; len];
                 rows.pre = vec![Mat3::ZERO; len];
                 rows.free = vec![false; len];
+                rows.contact = vec![None; len];
                 rows
             })
             .collect()
@@ -156,30 +168,110 @@ impl Rows {
         dot
     }
 
-    /// The chunk's part of x += α·p, r −= α·q, z = P·r; sums r·z and r·r.
-    pub fn update(&mut self, alpha: f32, p: &[Vec3], q: &[Vec3]) {
-        let (mut rz, mut rr) = (0.0f64, 0.0f64);
+    /// `v` with the constrained parts removed: all of it for a kinematic
+    /// vertex, the normal part for one in contact.
+    #[inline]
+    fn filter(&self, r: usize, v: Vec3) -> Vec3 {
+        match (self.free[r], self.contact[r]) {
+            (false, _) => Vec3::ZERO,
+            (true, Some(t)) => v - t.normal * t.normal.dot(v),
+            (true, None) => v,
+        }
+    }
+
+    /// Finds the free vertices that rest on a surface at the start of the
+    /// step (within [`CONTACT_MARGIN`]) and that their start-of-step forces
+    /// `f` [N] and velocities `v` would push into it; counts them.
+    pub fn find_contacts(&mut self, model: &Model, query: &ContactQuery, h: f32, x: &[Vec3], v: &[Vec3], f: &[Vec3]) {
+        let mut count = 0;
+        for r in 0..self.len() {
+            let i = self.first + r;
+            self.contact[r] = None;
+            if !self.free[r] {
+                continue;
+            }
+            if let Some(t) = query.touching(x[i], CONTACT_MARGIN) {
+                let pushed = v[i] + (h / model.mass()[i]) * f[i] - t.velocity;
+                if t.normal.dot(pushed) < 0.0 {
+                    self.contact[r] = Some(t);
+                    count += 1;
+                }
+            }
+        }
+        self.contacts = count;
+    }
+
+    /// Sets Δv to its constrained part: the surface's normal velocity
+    /// relative to `v0` for a vertex in contact, 0 elsewhere.
+    pub fn prescribe(&mut self, v0: &[Vec3]) {
         for k in 0..self.len() {
             let i = self.first + k;
-            self.x[k] += alpha * p[i];
-            self.r[k] -= alpha * q[i];
-            self.z[k] = self.pre[k] * self.r[k];
+            self.x[k] = match self.contact[k] {
+                Some(t) => t.normal * t.normal.dot(t.velocity - v0[i]),
+                None => Vec3::ZERO,
+            };
+        }
+    }
+
+    /// Starts the iteration from the prescribed Δv, with `q` = A·Δv when some
+    /// of it is not 0: r = S·(b − q), z = S·P·r; sums r·z and r·r.
+    pub fn start(&mut self, q: Option<&[Vec3]>) {
+        let (mut rz, mut rr) = (0.0f64, 0.0f64);
+        for k in 0..self.len() {
+            let b = match q {
+                Some(q) => self.b[k] - q[self.first + k],
+                None => self.b[k],
+            };
+            self.r[k] = self.filter(k, b);
+            self.z[k] = self.filter(k, self.pre[k] * self.r[k]);
             rz += self.r[k].dot(self.z[k]) as f64;
             rr += self.r[k].length_squared() as f64;
         }
         self.sums = [rz, rr];
     }
 
-    /// Starts the iteration from Δv = 0: r = b, z = P·b; sums r·z and r·r.
-    pub fn start(&mut self) {
+    /// This chunk's Δv into `p`.
+    pub fn copy_solution(&self, p: &mut [Vec3]) {
+        p.copy_from_slice(&self.x);
+    }
+
+    /// The chunk's part of x += α·p, r −= α·S·q, z = S·P·r; sums r·z and r·r.
+    pub fn update(&mut self, alpha: f32, p: &[Vec3], q: &[Vec3]) {
         let (mut rz, mut rr) = (0.0f64, 0.0f64);
         for k in 0..self.len() {
-            self.x[k] = Vec3::ZERO;
-            self.r[k] = self.b[k];
-            self.z[k] = self.pre[k] * self.r[k];
+            let i = self.first + k;
+            self.x[k] += alpha * p[i];
+            let dq = self.filter(k, alpha * q[i]);
+            self.r[k] -= dq;
+            self.z[k] = self.filter(k, self.pre[k] * self.r[k]);
             rz += self.r[k].dot(self.z[k]) as f64;
             rr += self.r[k].length_squared() as f64;
         }
         self.sums = [rz, rr];
+    }
+
+    /// The new velocities v₀ + Δv of the chunk into `v`, each vertex in
+    /// contact then slowed along the surface by its response, Coulomb
+    /// friction bounded by the normal impulse n·(A·Δv − b) the constraint
+    /// applied (`q` = A·Δv, when some vertex is in contact).
+    pub fn velocities(&self, model: &Model, q: Option<&[Vec3]>, v: &mut [Vec3]) {
+        for (k, v) in v.iter_mut().enumerate() {
+            *v += self.x[k];
+            let (Some(t), Some(q)) = (self.contact[k], q) else { continue };
+            let i = self.first + k;
+            let vr = *v - t.velocity;
+            let vn = t.normal.dot(vr);
+            let tangential = vr - t.normal * vn;
+            let keep = match t.response {
+                Response::Stick => 0.0,
+                Response::Slide => 1.0,
+                Response::Friction(mu) => {
+                    let impulse = t.normal.dot(q[i] - self.b[k]).max(0.0);
+                    let (reduce, speed) = (mu * impulse / model.mass()[i], tangential.length());
+                    if speed <= reduce { 0.0 } else { 1.0 - reduce / speed }
+                }
+            };
+            *v = t.velocity + t.normal * vn + tangential * keep;
+        }
     }
 }

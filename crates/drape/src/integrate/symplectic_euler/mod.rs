@@ -13,7 +13,7 @@ use glam::Vec3;
 use sink::AdvanceSink;
 
 pub(super) const REGISTRATION: Registration =
-    Registration { name: "symplectic-euler", aliases: &["semi-implicit-euler"], build: |m, _| Box::new(SymplecticEuler::new(m)) };
+    Registration { name: "symplectic-euler", aliases: &["semi-implicit-euler"], implicit: false, build: |m, _| Box::new(SymplecticEuler::new(m)) };
 
 #[derive(Debug, Clone)]
 struct SymplecticEuler {
