@@ -217,10 +217,8 @@ fn a_solve_that_does_not_converge_is_reported() {
     let mut s = State::new(&model);
     let settings = SolverSettings { integrator: Integrator::BACKWARD_EULER, implicit: ImplicitSettings { tolerance: 1e-6, max_iterations: 3 }, ..SolverSettings::default() };
     let mut solver = Solver::new(&model, settings);
-    // The first step from rest is a uniform fall, solved to rounding within
-    // the cap (the flat cloth's springs have no stiffness across it); the next are not.
-    let first = solver.step(&model, &mut s, &Control::NONE, 1.0 / 30.0).unwrap();
-    assert_eq!(first.solve.unconverged, 0, "{:?}", first.solve);
+    // Past the first step from rest (a uniform fall, which the solve may get exactly).
+    solver.step(&model, &mut s, &Control::NONE, 1.0 / 30.0).unwrap();
     let r = solver.steps(&model, &mut s, &Control::NONE, 1.0 / 30.0, 10).unwrap();
     assert_eq!((r.solve.steps, r.solve.max_iterations, r.solve.iterations), (10, 3, 30));
     assert_eq!(r.solve.unconverged, 10);

@@ -20,6 +20,7 @@
 //! applied. Other contacts are resolved afterwards by the solver, on the
 //! end-of-step positions, as for the other integrators.
 
+mod multigrid;
 mod system;
 
 use super::{Advanced, Registration, SolveStats, Step, TimeStepper};
@@ -29,6 +30,7 @@ use crate::parallel;
 use crate::solver::SolverSettings;
 use crate::state::State;
 use glam::Vec3;
+use multigrid::Multigrid;
 use system::{CHUNK, Rows};
 
 pub(super) const REGISTRATION: Registration =
@@ -44,6 +46,7 @@ struct BackwardEuler {
     /// Velocities at the start of the step [m/s].
     v0: Vec<Vec3>,
     rows: Vec<Rows>,
+    multigrid: Multigrid,
     /// Search direction and A times it.
     p: Vec<Vec3>,
     q: Vec<Vec3>,
@@ -62,6 +65,7 @@ impl BackwardEuler {
             f0: vec![Vec3::ZERO; n],
             v0: vec![Vec3::ZERO; n],
             pq: vec![0.0; rows.len()],
+            multigrid: Multigrid::new(model, &rows),
             rows,
             p: vec![Vec3::ZERO; n],
             q: vec![Vec3::ZERO; n],
@@ -71,6 +75,17 @@ impl BackwardEuler {
     /// The rows' two sums, added in chunk order.
     fn sums(&self) -> [f64; 2] {
         self.rows.iter().fold([0.0; 2], |a, r| [a[0] + r.sums[0], a[1] + r.sums[1]])
+    }
+
+    /// z = M⁻¹·r in the rows (a multigrid V-cycle, or block Jacobi for a
+    /// model too small for one); returns r·z.
+    fn precondition(&mut self) -> f64 {
+        if self.multigrid.active() {
+            self.multigrid.precondition(&mut self.rows);
+        } else {
+            parallel::for_each_item(&mut self.rows, |_, r| r.jacobi());
+        }
+        self.sums()[0]
     }
 
     /// Sets p = z + β·p (β = 0: p = z).
@@ -99,7 +114,8 @@ impl BackwardEuler {
         }
         let q = contacts.then_some(&self.q[..]);
         parallel::for_each_item(&mut self.rows, |_, r| r.start(q));
-        let [mut rz, mut rr] = self.sums();
+        let mut rr = self.sums()[1];
+        let mut rz = self.precondition();
         self.next_direction(0.0);
         let goal = self.tolerance as f64 * scale;
         let mut iterations = 0;
@@ -114,9 +130,9 @@ impl BackwardEuler {
             let alpha = (rz / pq) as f32;
             let (p, q) = (&self.p, &self.q);
             parallel::for_each_item(&mut self.rows, |_, r| r.update(alpha, p, q));
-            let [rz_next, rr_next] = self.sums();
+            rr = self.sums()[1];
             iterations += 1;
-            rr = rr_next;
+            let rz_next = self.precondition();
             self.next_direction((rz_next / rz) as f32);
             rz = rz_next;
         }
@@ -148,6 +164,9 @@ impl TimeStepper for BackwardEuler {
             parallel::for_each_item(&mut self.rows, |_, r| r.find_contacts(model, query, h, x, v, f0));
             held = self.rows.iter().map(|r| r.contacts).sum();
         }
+        if self.multigrid.active() {
+            self.multigrid.load(model, &self.rows);
+        }
         // The weight's impulse over the step: the scale of a cloth at rest, whose b is near 0.
         let weight = h as f64 * model.forces().gravity.length() as f64 * mm.sqrt();
         self.v0.clone_from(&state.velocities);
@@ -170,5 +189,55 @@ impl TimeStepper for BackwardEuler {
     }
     fn layout(&self) -> &ForceLayout {
         self.forces.layout()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::multigrid::COARSEST_FOR_TESTS;
+    use super::*;
+    use crate::collide::{Collider, ContactQuery, Pose, Response, Shape};
+    use crate::{ClothSpec, Control, Corner, GridSpec, ImplicitSettings, ModelBuilder, PinSelector, PinSpec};
+
+    /// The multigrid-preconditioned solve (the oracle: block Jacobi alone)
+    /// ends in the same state to the solve's tolerance, on a cloth with
+    /// pinned, free and constrained (resting on a plane) vertices; and its
+    /// hierarchy shrinks to a level small enough to factor.
+    #[test]
+    fn the_multigrid_solve_matches_block_jacobi() {
+        let grid = GridSpec { origin: Vec3::new(-0.5, 0.0, 0.5), ..GridSpec::new(1.0, 1.0, 40, 40) };
+        let cloth = ClothSpec::grid(grid).with_material(crate::Material::DENIM).with_pins(vec![PinSpec::fixed(PinSelector::Corners(vec![Corner::INJ0]))]);
+        let ground = Collider::fixed("ground", Shape::Plane, Pose::IDENTITY, Response::Friction(0.3), "collider[0]").unwrap();
+        let model = ModelBuilder::new().cloth(cloth).collider(ground).build().unwrap();
+        let mut state = State::new(&model);
+        // Half the cloth lifted off the ground and crumpled, half resting on it.
+        for (k, x) in state.positions.iter_mut().enumerate() {
+            if x.x > 0.0 {
+                x.y = 0.02 + 0.01 * ((k * 7919) % 13) as f32 / 13.0;
+            }
+        }
+        let settings = SolverSettings { implicit: ImplicitSettings { tolerance: 1e-6, max_iterations: 5000 }, ..SolverSettings::default() };
+        let dt = 1.0 / 30.0;
+        let contacts = ContactQuery::new(&model, &Control::NONE, 0.0, dt as f64, 4);
+        let step = Step { model: &model, inv_mass: model.inv_mass(), t0: 0.0, dt, contacts: contacts.as_ref(), max_stretch: None };
+        let run = |jacobi: bool| {
+            let mut be = BackwardEuler::new(&model, &settings);
+            if jacobi {
+                be.multigrid = Multigrid::default();
+            }
+            let (mut s, mut start) = (state.clone(), vec![Vec3::ZERO; model.vertex_count()]);
+            let advanced = be.advance(&step, &mut s, &mut start);
+            (s, advanced.solve.unwrap(), be.multigrid)
+        };
+        let (with, stats, hierarchy) = run(false);
+        let (without, oracle, _) = run(true);
+        assert!(hierarchy.levels.len() >= 2, "{} levels", hierarchy.levels.len());
+        assert!(hierarchy.levels.last().unwrap().len() <= COARSEST_FOR_TESTS);
+        assert!(stats.contacts > 500 && stats.contacts == oracle.contacts, "{stats:?} {oracle:?}");
+        assert!(stats.unconverged == 0 && oracle.unconverged == 0, "{stats:?} {oracle:?}");
+        assert!(stats.iterations * 4 < oracle.iterations, "multigrid {} iterations against block Jacobi's {}", stats.iterations, oracle.iterations);
+        let dv = with.velocities.iter().zip(&without.velocities).map(|(a, b)| (*a - *b).length()).fold(0.0f32, f32::max);
+        let fall = 9.81 * dt;
+        assert!(dv < 1e-3 * fall, "velocities differ by {dv} m/s");
     }
 }

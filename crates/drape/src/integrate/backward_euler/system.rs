@@ -44,6 +44,8 @@ impl Coupling {
 pub(super) struct Rows {
     /// First vertex of the chunk.
     first: usize,
+    /// Entries of the chunks before this one: its entries' global numbering starts here.
+    entry_base: usize,
     /// Where each row's entries start in `other`, `spring` and `coupling`; one more than rows.
     offsets: Vec<u32>,
     /// The vertex at the spring's other end.
@@ -82,11 +84,12 @@ impl Rows {
             per_vertex[s.a[k] as usize].push((k as u32, s.b[k]));
             per_vertex[s.b[k] as usize].push((k as u32, s.a[k]));
         }
+        let mut entry_base = 0;
         (0..n.div_ceil(CHUNK))
             .map(|c| {
                 let first = c * CHUNK;
                 let len = CHUNK.min(n - first);
-                let mut rows = Rows { first, offsets: vec![0], ..Rows::default() };
+                let mut rows = Rows { first, entry_base, offsets: vec![0], ..Rows::default() };
                 for links in &per_vertex[first..first + len] {
                     for &(k, j) in links {
                         rows.spring.push(k);
@@ -102,6 +105,7 @@ impl Rows {
                 rows.pre = vec![Mat3::ZERO; len];
                 rows.free = vec![false; len];
                 rows.contact = vec![None; len];
+                entry_base += rows.other.len();
                 rows
             })
             .collect()
@@ -195,6 +199,12 @@ impl Rows {
                 if t.normal.dot(pushed) < 0.0 {
                     self.contact[r] = Some(t);
                     count += 1;
+                    // The inverse of the filtered block S·D·S on the tangent plane
+                    // (S·D⁻¹·S would overshoot where D couples normal and tangent).
+                    let nn = Mat3::from_cols(t.normal * t.normal.x, t.normal * t.normal.y, t.normal * t.normal.z);
+                    let s = Mat3::IDENTITY - nn;
+                    let d = self.diag[r];
+                    self.pre[r] = s * (s * d * s + nn * d.diagonal().element_sum()).inverse() * s;
                 }
             }
         }
@@ -214,40 +224,116 @@ impl Rows {
     }
 
     /// Starts the iteration from the prescribed Δv, with `q` = A·Δv when some
-    /// of it is not 0: r = S·(b − q), z = S·P·r; sums r·z and r·r.
+    /// of it is not 0: r = S·(b − q); sums r·r (second).
     pub fn start(&mut self, q: Option<&[Vec3]>) {
-        let (mut rz, mut rr) = (0.0f64, 0.0f64);
+        let mut rr = 0.0f64;
         for k in 0..self.len() {
             let b = match q {
                 Some(q) => self.b[k] - q[self.first + k],
                 None => self.b[k],
             };
             self.r[k] = self.filter(k, b);
-            self.z[k] = self.filter(k, self.pre[k] * self.r[k]);
-            rz += self.r[k].dot(self.z[k]) as f64;
             rr += self.r[k].length_squared() as f64;
         }
-        self.sums = [rz, rr];
+        self.sums = [0.0, rr];
     }
 
-    /// This chunk's Δv into `p`.
-    pub fn copy_solution(&self, p: &mut [Vec3]) {
-        p.copy_from_slice(&self.x);
+    /// The block Jacobi preconditioner: z = S·D⁻¹·r; sums r·z (first).
+    pub fn jacobi(&mut self) {
+        let mut rz = 0.0f64;
+        for k in 0..self.len() {
+            self.z[k] = self.filter(k, self.pre[k] * self.r[k]);
+            rz += self.r[k].dot(self.z[k]) as f64;
+        }
+        self.sums[0] = rz;
     }
 
-    /// The chunk's part of x += α·p, r −= α·S·q, z = S·P·r; sums r·z and r·r.
+    /// z from the chunk of a preconditioned vector `z` (global); sums r·z (first).
+    pub fn take_z(&mut self, z: &[Vec3]) {
+        let mut rz = 0.0f64;
+        for k in 0..self.len() {
+            self.z[k] = z[self.first + k];
+            rz += self.r[k].dot(self.z[k]) as f64;
+        }
+        self.sums[0] = rz;
+    }
+
+    /// This chunk's residual into `r` (its part of a global vector).
+    pub fn copy_residual(&self, r: &mut [Vec3]) {
+        r.copy_from_slice(&self.r);
+    }
+
+    /// The chunk's part of a damped block Jacobi sweep on a global vector:
+    /// z += ω·S·D⁻¹·(r − S·q), `q` = A·z (none when z is 0).
+    pub fn smooth(&self, omega: f32, r: &[Vec3], q: Option<&[Vec3]>, z: &mut [Vec3]) {
+        for (k, z) in z.iter_mut().enumerate() {
+            let i = self.first + k;
+            let res = match q {
+                Some(q) => r[i] - self.filter(k, q[i]),
+                None => r[i],
+            };
+            *z += self.filter(k, omega * (self.pre[k] * res));
+        }
+    }
+
+    /// The chunk's part of t = r − S·q (`q` = A·z).
+    pub fn residual(&self, r: &[Vec3], q: &[Vec3], t: &mut [Vec3]) {
+        for (k, t) in t.iter_mut().enumerate() {
+            let i = self.first + k;
+            *t = r[i] - self.filter(k, q[i]);
+        }
+    }
+
+    /// The filter S of each of the chunk's vertices as a matrix, into `s`.
+    pub fn projectors(&self, s: &mut [Mat3]) {
+        for (k, s) in s.iter_mut().enumerate() {
+            *s = match (self.free[k], self.contact[k]) {
+                (false, _) => Mat3::ZERO,
+                (true, Some(t)) => Mat3::IDENTITY - Mat3::from_cols(t.normal * t.normal.x, t.normal * t.normal.y, t.normal * t.normal.z),
+                (true, None) => Mat3::IDENTITY,
+            };
+        }
+    }
+
+    /// The blocks of A' = S·A·S + (I − S)·M (the filtered system, with the
+    /// filtered-out directions kept positive definite by the masses), handed to
+    /// `add(i, entry, block)`: `entry` the global number of an off-diagonal
+    /// entry of row i, or `None` for its diagonal. `s` holds every vertex's S.
+    pub fn filtered_blocks(&self, model: &Model, s: &[Mat3], mut add: impl FnMut(usize, Option<usize>, Mat3)) {
+        for r in 0..self.len() {
+            let i = self.first + r;
+            let si = s[i];
+            let m = model.mass()[i];
+            add(i, None, si * self.diag[r] * si + (Mat3::IDENTITY - si) * m);
+            for e in self.offsets[r] as usize..self.offsets[r + 1] as usize {
+                let c = self.coupling[e];
+                let b = Mat3::from_cols(c.n * c.n.x, c.n * c.n.y, c.n * c.n.z) * c.beta + Mat3::from_diagonal(Vec3::splat(c.gamma));
+                add(i, Some(self.entry_base + e), -(si * b * s[self.other[e] as usize]));
+            }
+        }
+    }
+
+    /// The chunk's entries in their global order: (row vertex, other vertex, spring).
+    pub fn links(&self) -> impl Iterator<Item = (usize, usize, usize)> + '_ {
+        (0..self.len()).flat_map(move |r| (self.offsets[r] as usize..self.offsets[r + 1] as usize).map(move |e| (self.first + r, self.other[e] as usize, self.spring[e] as usize)))
+    }
+
+    /// The chunk's part of x += α·p, r −= α·S·q; sums r·r (second).
     pub fn update(&mut self, alpha: f32, p: &[Vec3], q: &[Vec3]) {
-        let (mut rz, mut rr) = (0.0f64, 0.0f64);
+        let mut rr = 0.0f64;
         for k in 0..self.len() {
             let i = self.first + k;
             self.x[k] += alpha * p[i];
             let dq = self.filter(k, alpha * q[i]);
             self.r[k] -= dq;
-            self.z[k] = self.filter(k, self.pre[k] * self.r[k]);
-            rz += self.r[k].dot(self.z[k]) as f64;
             rr += self.r[k].length_squared() as f64;
         }
-        self.sums = [rz, rr];
+        self.sums = [0.0, rr];
+    }
+
+    /// This chunk's Δv into `p`.
+    pub fn copy_solution(&self, p: &mut [Vec3]) {
+        p.copy_from_slice(&self.x);
     }
 
     /// The new velocities v₀ + Δv of the chunk into `v`, each vertex in
