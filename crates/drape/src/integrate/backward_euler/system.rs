@@ -34,7 +34,9 @@ struct Coupling {
 impl Coupling {
     #[inline(always)]
     fn times(&self, p: Vec3) -> Vec3 {
-        self.n * (self.beta * self.n.dot(p)) + self.gamma * p
+        let n = self.n;
+        let s = self.beta * (n.x * p.x + n.y * p.y + n.z * p.z);
+        Vec3::new(n.x * s + self.gamma * p.x, n.y * s + self.gamma * p.y, n.z * s + self.gamma * p.z)
     }
 }
 
@@ -162,10 +164,18 @@ impl Rows {
                 continue;
             }
             let i = self.first + r;
-            let mut y = self.diag[r] * p[i];
-            for e in self.offsets[r] as usize..self.offsets[r + 1] as usize {
-                y -= self.coupling[e].times(p[self.other[e] as usize]);
+            let (lo, hi) = (self.offsets[r] as usize, self.offsets[r + 1] as usize);
+            // Two sums, even and odd entries, so consecutive entries do not wait on each other.
+            let (mut even, mut odd) = (Vec3::ZERO, Vec3::ZERO);
+            let (cs, os) = (&self.coupling[lo..hi], &self.other[lo..hi]);
+            for (c, o) in cs.chunks_exact(2).zip(os.chunks_exact(2)) {
+                even += c[0].times(p[o[0] as usize]);
+                odd += c[1].times(p[o[1] as usize]);
             }
+            if cs.len() % 2 == 1 {
+                even += cs[cs.len() - 1].times(p[os[os.len() - 1] as usize]);
+            }
+            let y = self.diag[r] * p[i] - (even + odd);
             *q = y;
             dot += p[i].dot(y) as f64;
         }
