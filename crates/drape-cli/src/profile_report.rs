@@ -43,7 +43,7 @@ pub fn print(p: &RunProfile) {
         println!("  {:<48} {:>9.3} {:>6.1}% {:>11.2}", name, t, 100.0 * t / total, t * 1e6 / steps);
         if name == fused && s.linear_solve > Duration::ZERO {
             let t = s.linear_solve.as_secs_f64();
-            println!("  {:<48} {:>9.3} {:>6.1}% {:>11.2}", "  of which the implicit step (assembly, contacts, CG)", t, 100.0 * t / total, t * 1e6 / steps);
+            println!("  {:<48} {:>9.3} {:>6.1}% {:>11.2}", "  of which the implicit step (forces, assembly, CG)", t, 100.0 * t / total, t * 1e6 / steps);
         }
     }
     let per_step = (s.total().as_secs_f64() / steps).max(1e-12);

@@ -74,10 +74,10 @@ fn progress_lines_and_summary() {
         assert!(err.contains(&format!("frame {k}/3  t = ")), "{err}");
     }
     assert!(err.contains("steps/s") && err.contains("ETA"), "{err}");
-    assert!(out.contains("hanging: 3 frames, 0.100 s simulated in 6 steps of 16.6667 ms (backward-euler)"), "{out}");
+    assert!(out.contains("hanging: 3 frames, 0.100 s simulated in 9 steps of 11.1111 ms (backward-euler)"), "{out}");
     assert!(out.contains("wall time ") && out.contains("steps/s"), "{out}");
     assert!(out.contains("max strain ") && out.contains("energy at the end "), "{out}");
-    assert!(out.contains("linear solve: ") && out.contains(", 0 of 6 steps stopped at the iteration cap"), "{out}");
+    assert!(out.contains("linear solve: ") && out.contains(", 0 of 9 steps stopped at the iteration cap"), "{out}");
     assert!(out.contains("wrote 4 OBJ file(s) to o"), "{out}");
     let q = drape(&dir, &["run", "hanging", "--frames", "1", "--out", "q", "--quiet"]);
     assert!(q.status.success() && q.stdout.is_empty() && q.stderr.is_empty());

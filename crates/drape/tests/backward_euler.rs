@@ -247,6 +247,12 @@ fn a_cloth_dropped_on_the_ground_at_frame_steps_rests_on_it_unstretched() {
     assert_eq!(last.solve.contacts as usize, model.vertex_count(), "every vertex rests on the ground, held by the solve");
     assert!(s.max_strain(&model) < 1e-3, "strain {}", s.max_strain(&model));
     assert!(s.kinetic_energy(&model) < 1e-8, "kinetic {}", s.kinetic_energy(&model));
+    // With the ground switched off by the control, nothing holds the cloth up any more.
+    let off = Control { colliders: vec![ColliderControl { enabled: false, poses: None }], ..Control::NONE };
+    let r = solver.steps(&model, &mut s, &off, 1.0 / 30.0, 6).unwrap();
+    assert_eq!(r.solve.contacts, 0);
+    let fall = 0.5 * 9.81 * 0.2f32 * 0.2;
+    assert!(s.positions.iter().all(|p| p.y < -0.5 * fall), "the cloth should fall freely once the ground is off");
 }
 
 /// Out-of-range implicit settings are refused by the step, not run silently.

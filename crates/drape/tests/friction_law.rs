@@ -111,3 +111,19 @@ fn backward_euler_slides_and_sticks_by_coulomb_at_frame_steps() {
         assert!(moved.length() < 1e-3, "{substeps} substeps: the sticking cloth moved {} m", moved.length());
     }
 }
+
+/// The same in the frame of a moving plane with backward Euler at two steps
+/// per frame: the resting constraint moves with the surface, and friction
+/// acts on the velocity relative to it.
+#[test]
+fn backward_euler_friction_acts_in_the_frame_of_a_moving_plane() {
+    let be = Integrator::BACKWARD_EULER;
+    let (theta, mu) = (25.0f32.to_radians(), 0.35);
+    let rot = Quat::from_rotation_x(theta);
+    let along = rot * Vec3::X * 0.7 + rot * Vec3::NEG_Z * 0.4;
+    let (still, _) = slide_with(be, theta, mu, 2, Vec3::ZERO);
+    let (moving, _) = slide_with(be, theta, mu, 2, along);
+    assert!((moving - still).length() < 0.05 * still.length(), "relative to the plane, the same slide: {moving} vs {still}");
+    let (stuck, _) = slide_with(be, theta, theta.tan() + 0.1, 2, along);
+    assert!(stuck.length() < 1e-3, "stuck relative to the moving plane: {stuck}");
+}

@@ -111,7 +111,7 @@ pub fn convert(file: &SceneFile, files: &dyn SceneFiles) -> Result<Converted, Fa
 }
 
 /// The most conjugate gradient iterations per step a scene may ask for: far
-/// beyond what a converging solve needs (a few hundred), short of a step that
+/// beyond what a converging solve needs (tens, BENCHMARKS.md), short of a step that
 /// seems to hang.
 const MAX_ITERATIONS: u32 = 100_000;
 

@@ -66,9 +66,10 @@ impl Integrator {
     /// Classical fourth-order Runge–Kutta: four force evaluations per step.
     pub const RK4: Integrator = Integrator(&rk4::REGISTRATION);
     /// Backward Euler, linearised once per step and solved by conjugate
-    /// gradients ([`ImplicitSettings`]). First order and unconditionally
-    /// stable: steps of a frame at real fabric stiffness, at the price of
-    /// numerical damping that grows with the step.
+    /// gradients ([`ImplicitSettings`]), with cloth resting on colliders held
+    /// by the solve. First order; no spring stiffness makes its step grow
+    /// (the aerodynamic force is explicit): steps of a frame at real fabric
+    /// stiffness, at the price of numerical damping that grows with the step.
     pub const BACKWARD_EULER: Integrator = Integrator(&backward_euler::REGISTRATION);
 
     /// Every registered integrator.
@@ -185,13 +186,12 @@ pub struct ImplicitSettings {
     /// Conjugate gradients stop when the residual's norm is at most this
     /// fraction of the larger of the right-hand side's norm and the weight's
     /// impulse over the step (so that a cloth at rest, whose right-hand side
-    /// is near 0, does not chase rounding). Dimensionless; default 1e-3: the
-    /// stretch of stiff fabric then converges to well under its 1 % scale.
+    /// is near 0, does not chase rounding). Dimensionless; default 1e-3.
     pub tolerance: f32,
     /// At most this many iterations per step; a step that stops here above
     /// the tolerance is counted in [`SolveStats::unconverged`]. Default 1000:
-    /// room for the few hundred a stiff 128 × 128 cloth takes at frame-sized
-    /// steps (BENCHMARKS.md), short of a step that seems to hang.
+    /// far above the tens a stiff 128 × 128 cloth takes at frame-sized steps
+    /// (BENCHMARKS.md), short of a step that seems to hang.
     pub max_iterations: u32,
 }
 

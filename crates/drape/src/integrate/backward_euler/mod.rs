@@ -9,8 +9,9 @@
 //! near pins). The aerodynamic force is explicit and bounds the step of a
 //! light cloth in strong wind.
 //!
-//! The system is solved by conjugate gradients with a block Jacobi
-//! preconditioner. Kinematic vertices (pins, held) are filtered out with
+//! The system is solved by conjugate gradients preconditioned by an
+//! aggregation multigrid V-cycle ([`multigrid`]; block Jacobi for a model
+//! too small for one). Kinematic vertices (pins, held) are filtered out with
 //! Δv = 0, their velocity over the step being set by the solver beforehand.
 //! A free vertex resting on a collider at the start of the step and pressed
 //! into it is a filtered constraint too (Baraff & Witkin's §5): its normal
@@ -169,6 +170,7 @@ impl TimeStepper for BackwardEuler {
         }
         // The weight's impulse over the step: the scale of a cloth at rest, whose b is near 0.
         let weight = h as f64 * model.forces().gravity.length() as f64 * mm.sqrt();
+        // The start-of-step velocities, lent to the solve (which borrows self mutably).
         self.v0.clone_from(&state.velocities);
         let v0 = std::mem::take(&mut self.v0);
         let mut solve = self.solve(bb.sqrt().max(weight), &v0, held > 0);

@@ -3,8 +3,8 @@
 //! levels make the stiff cloth's smooth error, which block Jacobi leaves to
 //! hundreds of iterations, a few iterations' work.
 //!
-//! Aggregates are made once per model: each level pairs every vertex with
-//! its most strongly coupled unpaired neighbour (by the springs' stiffness
+//! Aggregates are made once per model: each level pairs each vertex with
+//! its most strongly coupled unpaired neighbour (if it has one) (by the springs' stiffness
 //! on the finest level, the sums of those couplings above), twice, so a
 //! coarse vertex stands for about four finer ones. Each step the coarse
 //! matrices are the Galerkin products Pᵀ·A'·P of the filtered system A'
@@ -18,7 +18,8 @@ use crate::model::Model;
 use crate::parallel;
 use glam::{Mat3, Vec3};
 
-/// A level of at most this many vertices is solved directly.
+/// The hierarchy coarsens until a level has at most this many vertices (or
+/// stops shrinking); its last level is solved directly.
 const COARSEST: usize = 48;
 #[cfg(test)]
 pub(super) const COARSEST_FOR_TESTS: usize = COARSEST;
@@ -335,7 +336,8 @@ fn coarsen(graph: &Graph, parent: &[u32], count: usize) -> Graph {
 
 /// The Cholesky factor (lower, row-major, f64) of a level's matrix. A pivot
 /// that is not positive (rounding on a near-singular level) is replaced by a
-/// tiny one, which only weakens that direction's correction.
+/// tiny positive one, which keeps the factor, and so the preconditioner,
+/// positive definite (conjugate gradients correct what it gets wrong).
 fn factor(level: &Level) -> Vec<f64> {
     let n = 3 * level.len();
     let mut a = vec![0.0f64; n * n];

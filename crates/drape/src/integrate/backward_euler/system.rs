@@ -21,7 +21,7 @@ pub(super) const CHUNK: usize = 1024;
 /// A vertex this close to a surface at the start of a step rests on it [m]:
 /// well above the rounding of the response, which leaves vertices exactly
 /// on the surface, and well below a step's motion.
-pub(super) const CONTACT_MARGIN: f32 = 1e-4;
+const CONTACT_MARGIN: f32 = 1e-4;
 
 /// The coupling block B = β·n·nᵀ + γ·I of one row entry.
 #[derive(Debug, Clone, Copy, Default)]
@@ -65,12 +65,12 @@ pub(super) struct Rows {
     pub contacts: u32,
     /// The block Jacobi preconditioner: the inverse diagonal blocks; zero
     /// for kinematic vertices, whose Δv is 0 (the filter).
-    pub pre: Vec<Mat3>,
+    pre: Vec<Mat3>,
     /// Right-hand side [N·s], 0 for kinematic vertices.
-    pub b: Vec<Vec3>,
+    b: Vec<Vec3>,
     /// Solution Δv [m/s], residual [N·s] and preconditioned residual.
-    pub x: Vec<Vec3>,
-    pub r: Vec<Vec3>,
+    x: Vec<Vec3>,
+    r: Vec<Vec3>,
     pub z: Vec<Vec3>,
     /// The chunk's part of the last pass's two sums.
     pub sums: [f64; 2],
@@ -125,6 +125,9 @@ impl Rows {
         let drag = model.forces().drag;
         let h2 = h * h;
         self.sums = [0.0; 2];
+        // Contacts are found anew each step, and only where colliders are in force.
+        self.contacts = 0;
+        self.contact.fill(None);
         for r in 0..self.len() {
             let i = self.first + r;
             let mut diag = Mat3::from_diagonal(Vec3::splat(model.mass()[i] * h.mul_add(drag, 1.0)));
