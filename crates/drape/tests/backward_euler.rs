@@ -267,3 +267,29 @@ fn bad_implicit_settings_are_refused() {
         assert_eq!(s, State::new(&model), "nothing stepped");
     }
 }
+
+/// A cloth come to rest over a ball with friction at one step per frame
+/// stays at rest: the contacts friction holds are solved as held, so their
+/// neighbours do not pull away from them step after step (which stored
+/// energy in the springs without end before).
+#[test]
+fn a_cloth_resting_on_a_ball_with_friction_at_frame_steps_stores_no_energy() {
+    let grid = GridSpec { origin: Vec3::new(-0.5, 0.4, 0.5), ..GridSpec::new(1.0, 1.0, 24, 24) };
+    let cloth = ClothSpec::grid(grid).with_material(Material::COTTON).with_pins(vec![PinSpec::fixed(PinSelector::Corners(vec![Corner::I0J0, Corner::INJ0]))]);
+    let ball = Collider::new("ball", Shape::Sphere { radius: 0.3 }, drape::collide::ColliderMotion::Static(Pose::IDENTITY), Response::Friction(0.4), 0.005, "collider[0]").unwrap();
+    let model = ModelBuilder::new().forces(ForceParams { drag: 0.3, ..ForceParams::default() }).cloth(cloth).collider(ball).build().unwrap();
+    let mut s = State::new(&model);
+    let mut solver = Solver::new(&model, SolverSettings { integrator: Integrator::BACKWARD_EULER, ..SolverSettings::default() });
+    let r = solver.steps(&model, &mut s, &Control::NONE, 1.0 / 30.0, 90).unwrap();
+    assert!(r.solve.contacts > 20, "the cloth should rest on the ball: {:?}", r.solve);
+    // Then 6 s at rest: the energy stays in a band of 1 mJ (it had grown by
+    // about 100 J over such a rest, friction applied after the solve alone).
+    let (mut low, mut high) = (f64::INFINITY, f64::NEG_INFINITY);
+    for _ in 0..18 {
+        solver.steps(&model, &mut s, &Control::NONE, 1.0 / 30.0, 10).unwrap();
+        let e = s.total_energy(&model);
+        (low, high) = (low.min(e), high.max(e));
+    }
+    assert!(high - low < 1e-3, "energy at rest between {low} and {high} J");
+    assert!(s.kinetic_energy(&model) < 1e-3);
+}

@@ -18,8 +18,10 @@
 //! velocity is the surface's, so the springs around it see it held up;
 //! after the solve its tangential velocity is slowed by its collider's
 //! response, Coulomb friction bounded by the normal impulse the constraint
-//! applied. Other contacts are resolved afterwards by the solver, on the
-//! end-of-step positions, as for the other integrators.
+//! applied, and where that holds it, the step is solved again with it held
+//! in every direction, so its neighbours know it stays. Other contacts are
+//! resolved afterwards by the solver, on the end-of-step positions, as for
+//! the other integrators.
 
 mod multigrid;
 mod system;
@@ -173,13 +175,30 @@ impl TimeStepper for BackwardEuler {
         // The start-of-step velocities, lent to the solve (which borrows self mutably).
         self.v0.clone_from(&state.velocities);
         let v0 = std::mem::take(&mut self.v0);
-        let mut solve = self.solve(bb.sqrt().max(weight), &v0, held > 0);
-        self.v0 = v0;
+        let scale = bb.sqrt().max(weight);
+        let mut solve = self.solve(scale, &v0, held > 0);
         solve.contacts = held;
         // The constraint impulses of the contacts, for their friction.
         if held > 0 {
             product_of_solution(&self.rows, &mut self.p, &mut self.q, &mut self.pq);
+            // Where friction holds a contact, solve again with it held: its
+            // neighbours then move knowing it stays (friction applied after
+            // the solve alone would let them pull away from it, step after step).
+            let q = &self.q;
+            parallel::for_each_item(&mut self.rows, |_, r| r.stick(model, &v0, q));
+            if self.rows.iter().any(|r| r.contacts > 0) {
+                if self.multigrid.active() {
+                    self.multigrid.load(model, &self.rows);
+                }
+                let again = self.solve(scale, &v0, true);
+                solve.iterations += again.iterations;
+                solve.max_iterations = solve.iterations as u32;
+                solve.max_residual = again.max_residual;
+                solve.unconverged = solve.unconverged.max(again.unconverged);
+                product_of_solution(&self.rows, &mut self.p, &mut self.q, &mut self.pq);
+            }
         }
+        self.v0 = v0;
         let q = (held > 0).then_some(&self.q[..]);
         parallel::for_each_chunk2_with(&mut state.positions, &mut state.velocities, CHUNK, &mut self.rows, |_, xs, vs, r| {
             r.velocities(model, q, vs);

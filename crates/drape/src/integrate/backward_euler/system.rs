@@ -61,6 +61,9 @@ pub(super) struct Rows {
     /// The surface a free vertex rests on and presses into: its velocity
     /// along the normal is the surface's (a filtered constraint).
     contact: Vec<Option<Touch>>,
+    /// Contacts whose friction holds them: they move with their surface in
+    /// every direction (the step's second solve).
+    stuck: Vec<bool>,
     /// How many are.
     pub contacts: u32,
     /// The block Jacobi preconditioner: the inverse diagonal blocks; zero
@@ -107,6 +110,7 @@ impl Rows {
                 rows.pre = vec![Mat3::ZERO; len];
                 rows.free = vec![false; len];
                 rows.contact = vec![None; len];
+                rows.stuck = vec![false; len];
                 entry_base += rows.other.len();
                 rows
             })
@@ -128,6 +132,7 @@ impl Rows {
         // Contacts are found anew each step, and only where colliders are in force.
         self.contacts = 0;
         self.contact.fill(None);
+        self.stuck.fill(false);
         for r in 0..self.len() {
             let i = self.first + r;
             let mut diag = Mat3::from_diagonal(Vec3::splat(model.mass()[i] * h.mul_add(drag, 1.0)));
@@ -189,7 +194,7 @@ impl Rows {
     /// vertex, the normal part for one in contact.
     #[inline]
     fn filter(&self, r: usize, v: Vec3) -> Vec3 {
-        match (self.free[r], self.contact[r]) {
+        match (self.free[r] && !self.stuck[r], self.contact[r]) {
             (false, _) => Vec3::ZERO,
             (true, Some(t)) => v - t.normal * t.normal.dot(v),
             (true, None) => v,
@@ -230,6 +235,7 @@ impl Rows {
         for k in 0..self.len() {
             let i = self.first + k;
             self.x[k] = match self.contact[k] {
+                Some(t) if self.stuck[k] => t.velocity - v0[i],
                 Some(t) => t.normal * t.normal.dot(t.velocity - v0[i]),
                 None => Vec3::ZERO,
             };
@@ -300,7 +306,7 @@ impl Rows {
     /// The filter S of each of the chunk's vertices as a matrix, into `s`.
     pub fn projectors(&self, s: &mut [Mat3]) {
         for (k, s) in s.iter_mut().enumerate() {
-            *s = match (self.free[k], self.contact[k]) {
+            *s = match (self.free[k] && !self.stuck[k], self.contact[k]) {
                 (false, _) => Mat3::ZERO,
                 (true, Some(t)) => Mat3::IDENTITY - Mat3::from_cols(t.normal * t.normal.x, t.normal * t.normal.y, t.normal * t.normal.z),
                 (true, None) => Mat3::IDENTITY,
@@ -349,28 +355,56 @@ impl Rows {
         p.copy_from_slice(&self.x);
     }
 
-    /// The new velocities v₀ + Δv of the chunk into `v`, each vertex in
-    /// contact then slowed along the surface by its response, Coulomb
+    /// How much of its tangential velocity relative to its surface a contact
+    /// keeps after friction: none when it sticks. `v` is its new velocity,
+    /// `q` = A·Δv (the normal impulse the constraint applied is n·(q − b)).
+    fn friction(&self, model: &Model, k: usize, t: &Touch, v: Vec3, q: &[Vec3]) -> f32 {
+        let i = self.first + k;
+        let vr = v - t.velocity;
+        let tangential = vr - t.normal * t.normal.dot(vr);
+        match t.response {
+            Response::Stick => 0.0,
+            Response::Slide => 1.0,
+            Response::Friction(mu) => {
+                let impulse = t.normal.dot(q[i] - self.b[k]).max(0.0);
+                let (reduce, speed) = (mu * impulse / model.mass()[i], tangential.length());
+                if speed <= reduce { 0.0 } else { 1.0 - reduce / speed }
+            }
+        }
+    }
+
+    /// Marks the contacts that friction holds after a solve (`q` = A·Δv,
+    /// `v0` the start-of-step velocities), so that the next solve moves them
+    /// with their surfaces and their neighbours see them held; counts them.
+    pub fn stick(&mut self, model: &Model, v0: &[Vec3], q: &[Vec3]) {
+        let mut count = 0;
+        for k in 0..self.len() {
+            let Some(t) = self.contact[k] else { continue };
+            if !self.stuck[k] && self.friction(model, k, &t, v0[self.first + k] + self.x[k], q) == 0.0 {
+                self.stuck[k] = true;
+                self.pre[k] = Mat3::ZERO;
+                count += 1;
+            }
+        }
+        self.contacts = count;
+    }
+
+    /// The new velocities v₀ + Δv of the chunk into `v`, each sliding
+    /// contact then slowed along its surface by its response, Coulomb
     /// friction bounded by the normal impulse n·(A·Δv − b) the constraint
-    /// applied (`q` = A·Δv, when some vertex is in contact).
+    /// applied (`q` = A·Δv, when some vertex is in contact). Stuck contacts
+    /// already move with their surfaces.
     pub fn velocities(&self, model: &Model, q: Option<&[Vec3]>, v: &mut [Vec3]) {
         for (k, v) in v.iter_mut().enumerate() {
             *v += self.x[k];
             let (Some(t), Some(q)) = (self.contact[k], q) else { continue };
-            let i = self.first + k;
+            if self.stuck[k] {
+                continue;
+            }
+            let keep = self.friction(model, k, &t, *v, q);
             let vr = *v - t.velocity;
             let vn = t.normal.dot(vr);
-            let tangential = vr - t.normal * vn;
-            let keep = match t.response {
-                Response::Stick => 0.0,
-                Response::Slide => 1.0,
-                Response::Friction(mu) => {
-                    let impulse = t.normal.dot(q[i] - self.b[k]).max(0.0);
-                    let (reduce, speed) = (mu * impulse / model.mass()[i], tangential.length());
-                    if speed <= reduce { 0.0 } else { 1.0 - reduce / speed }
-                }
-            };
-            *v = t.velocity + t.normal * vn + tangential * keep;
+            *v = t.velocity + t.normal * vn + (vr - t.normal * vn) * keep;
         }
     }
 }
