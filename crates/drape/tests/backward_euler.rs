@@ -293,3 +293,37 @@ fn a_cloth_resting_on_a_ball_with_friction_at_frame_steps_stores_no_energy() {
     assert!(high - low < 1e-3, "energy at rest between {low} and {high} J");
     assert!(s.kinetic_energy(&model) < 1e-3);
 }
+
+/// Two mesh cloths in one model (so the multigrid's graph has two pieces and
+/// the forces go through the gather), one vertex held by the control and
+/// lifted: the held vertex ends exactly on its target every step, its
+/// neighbours hang from it, and 1 and 3 threads give the same bits.
+#[test]
+fn mesh_cloths_with_a_held_vertex_step_the_same_on_any_thread_count() {
+    let grid = ModelBuilder::new().cloth(ClothSpec::grid(GridSpec::new(1.0, 1.0, 30, 30))).build().unwrap();
+    let (x, t) = (grid.rest_positions().to_vec(), grid.triangles().to_vec());
+    let moved: Vec<Vec3> = x.iter().map(|p| *p + Vec3::new(1.5, 0.0, 0.0)).collect();
+    let model = ModelBuilder::new()
+        .cloth(ClothSpec::mesh(x, t.clone()).with_material(Material::COTTON))
+        .cloth(ClothSpec::mesh(moved, t).with_material(Material::DENIM))
+        .build()
+        .unwrap();
+    assert_eq!(drape::testing::stencil_count(&model), 0);
+    let v = 465u32;
+    let start = model.rest_positions()[v as usize];
+    let run = |threads: usize| {
+        let mut s = State::new(&model);
+        let mut solver = Solver::new(&model, implicit(1e-3)).with_threads(threads).unwrap();
+        for k in 1..=30 {
+            let target = start + Vec3::new(0.0, 0.01 * k as f32, 0.0);
+            let control = Control { held: vec![(v, target)], ..Control::NONE };
+            solver.step(&model, &mut s, &control, 1.0 / 60.0).unwrap();
+            assert_eq!(s.positions[v as usize], target, "step {k}: on target");
+        }
+        s
+    };
+    let (one, three) = (run(1), run(3));
+    let bits = |s: &State| s.positions.iter().chain(&s.velocities).flat_map(|v| v.to_array().map(f32::to_bits)).collect::<Vec<_>>();
+    assert_eq!(bits(&one), bits(&three));
+    assert!(one.positions[v as usize + 1].y > one.positions[0].y, "its neighbour hangs from it, above a free corner");
+}
