@@ -186,7 +186,7 @@ impl TimeStepper for BackwardEuler {
             // the solve alone would let them pull away from it, step after step).
             let q = &self.q;
             parallel::for_each_item(&mut self.rows, |_, r| r.stick(model, &v0, q));
-            if self.rows.iter().any(|r| r.contacts > 0) {
+            if self.rows.iter().any(|r| r.newly_held > 0) {
                 if self.multigrid.active() {
                     self.multigrid.load(model, &self.rows);
                 }

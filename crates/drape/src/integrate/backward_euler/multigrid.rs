@@ -79,8 +79,10 @@ impl Level {
 #[derive(Debug, Clone, Default)]
 pub(super) struct Multigrid {
     pub(super) levels: Vec<Level>,
-    /// The coarsest level's matrix, factored (Cholesky, f64, row-major).
+    /// The coarsest level's matrix, factored (Cholesky, f64, row-major),
+    /// and the dense solve's vector.
     dense: Vec<f64>,
+    dense_y: Vec<f64>,
     /// The filter of each fine vertex, this step.
     projectors: Vec<Mat3>,
     /// Fine vectors: residual, correction, A·z, and a residual of the correction.
@@ -163,6 +165,7 @@ impl Multigrid {
         Multigrid {
             levels,
             dense: Vec::new(),
+            dense_y: Vec::new(),
             projectors: vec![Mat3::ZERO; n],
             r: vec![Vec3::ZERO; n],
             z: vec![Vec3::ZERO; n],
@@ -215,7 +218,7 @@ impl Multigrid {
             }
         }
         let last = self.levels.last().expect("an active hierarchy");
-        self.dense = factor(last);
+        factor(last, &mut self.dense);
     }
 
     /// z = M⁻¹·r for the rows' residuals (one V-cycle), into the rows' `z`;
@@ -236,7 +239,7 @@ impl Multigrid {
             for (i, t) in self.t.iter().enumerate() {
                 first.r[first.parent[i] as usize] += *t;
             }
-            cycle(&mut self.levels, &self.dense);
+            cycle(&mut self.levels, &self.dense, &mut self.dense_y);
             let (first, s) = (&self.levels[0], &self.projectors);
             for (i, z) in self.z.iter_mut().enumerate() {
                 *z += s[i] * first.z[first.parent[i] as usize];
@@ -258,10 +261,10 @@ impl Multigrid {
 }
 
 /// The V-cycle below the fine level: `levels[0].r` in, `levels[0].z` out.
-fn cycle(levels: &mut [Level], dense: &[f64]) {
+fn cycle(levels: &mut [Level], dense: &[f64], y: &mut Vec<f64>) {
     let (level, below) = levels.split_first_mut().expect("a level");
     if below.is_empty() {
-        solve(dense, &level.r, &mut level.z);
+        solve(dense, &level.r, &mut level.z, y);
         return;
     }
     for (z, (inv, r)) in level.z.iter_mut().zip(level.inv.iter().zip(&level.r)) {
@@ -273,7 +276,7 @@ fn cycle(levels: &mut [Level], dense: &[f64]) {
     for i in 0..level.len() {
         next.r[next.parent[i] as usize] += level.r[i] - level.t[i];
     }
-    cycle(below, dense);
+    cycle(below, dense, y);
     let next = &below[0];
     for (i, z) in level.z.iter_mut().enumerate() {
         *z += next.z[next.parent[i] as usize];
@@ -334,13 +337,14 @@ fn coarsen(graph: &Graph, parent: &[u32], count: usize) -> Graph {
     out
 }
 
-/// The Cholesky factor (lower, row-major, f64) of a level's matrix. A pivot
+/// The Cholesky factor (lower, row-major, f64) of a level's matrix, into `a`. A pivot
 /// that is not positive (rounding on a near-singular level) is replaced by a
 /// tiny positive one, which keeps the factor, and so the preconditioner,
 /// positive definite (conjugate gradients correct what it gets wrong).
-fn factor(level: &Level) -> Vec<f64> {
+fn factor(level: &Level, a: &mut Vec<f64>) {
     let n = 3 * level.len();
-    let mut a = vec![0.0f64; n * n];
+    a.clear();
+    a.resize(n * n, 0.0);
     for i in 0..level.len() {
         let mut put = |j: usize, m: &Mat3| {
             for c in 0..3 {
@@ -367,13 +371,13 @@ fn factor(level: &Level) -> Vec<f64> {
             a[i * n + j] = s / d;
         }
     }
-    a
 }
 
-/// z = L⁻ᵀ·L⁻¹·r with the factor of [`factor`].
-fn solve(l: &[f64], r: &[Vec3], z: &mut [Vec3]) {
+/// z = L⁻ᵀ·L⁻¹·r with the factor of [`factor`]; `y` is scratch.
+fn solve(l: &[f64], r: &[Vec3], z: &mut [Vec3], y: &mut Vec<f64>) {
     let n = 3 * r.len();
-    let mut y: Vec<f64> = r.iter().flat_map(|v| v.to_array().map(f64::from)).collect();
+    y.clear();
+    y.extend(r.iter().flat_map(|v| v.to_array().map(f64::from)));
     for i in 0..n {
         let s = y[i] - (0..i).map(|k| l[i * n + k] * y[k]).sum::<f64>();
         y[i] = s / l[i * n + i];

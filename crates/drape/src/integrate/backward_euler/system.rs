@@ -32,12 +32,36 @@ struct Coupling {
 }
 
 impl Coupling {
+    /// B as a matrix.
+    fn block(&self) -> Mat3 {
+        outer(self.n) * self.beta + Mat3::from_diagonal(Vec3::splat(self.gamma))
+    }
+
     #[inline(always)]
     fn times(&self, p: Vec3) -> Vec3 {
         let n = self.n;
         let s = self.beta * (n.x * p.x + n.y * p.y + n.z * p.z);
         Vec3::new(n.x * s + self.gamma * p.x, n.y * s + self.gamma * p.y, n.z * s + self.gamma * p.z)
     }
+}
+
+/// n·nᵀ.
+#[inline]
+fn outer(n: Vec3) -> Mat3 {
+    Mat3::from_cols(n * n.x, n * n.y, n * n.z)
+}
+
+/// What constrains a vertex's velocity change in the solve (Baraff &
+/// Witkin's filter).
+#[derive(Debug, Clone, Copy)]
+enum Constraint {
+    /// Pinned or held by the control: Δv is 0.
+    Kinematic,
+    /// A contact friction holds: it moves with its surface.
+    Held(Touch),
+    /// Resting on a surface: its normal velocity is the surface's.
+    Surface(Touch),
+    Free,
 }
 
 /// The rows of one chunk of vertices, and the conjugate gradient vectors
@@ -66,6 +90,8 @@ pub(super) struct Rows {
     stuck: Vec<bool>,
     /// How many are.
     pub contacts: u32,
+    /// How many contacts the last [`Self::stick`] marked held.
+    pub newly_held: u32,
     /// The block Jacobi preconditioner: the inverse diagonal blocks; zero
     /// for kinematic vertices, whose Δv is 0 (the filter).
     pre: Vec<Mat3>,
@@ -148,7 +174,7 @@ impl Rows {
                 let c = Coupling { n, beta: h.mul_add(s.damping[k], along), gamma };
                 let u = v[j] - v[i];
                 rhs += n * (along * n.dot(u)) + gamma * u;
-                diag += Mat3::from_cols(n * n.x, n * n.y, n * n.z) * c.beta + Mat3::from_diagonal(Vec3::splat(gamma));
+                diag += c.block();
                 self.coupling[e] = c;
             }
             let free = inv_mass[i] != 0.0;
@@ -190,14 +216,25 @@ impl Rows {
         dot
     }
 
-    /// `v` with the constrained parts removed: all of it for a kinematic
-    /// vertex, the normal part for one in contact.
+    /// What constrains the velocity of the chunk's vertex `r` in the solve.
+    #[inline]
+    fn constraint(&self, r: usize) -> Constraint {
+        match (self.free[r], self.contact[r]) {
+            (false, _) => Constraint::Kinematic,
+            (true, Some(t)) if self.stuck[r] => Constraint::Held(t),
+            (true, Some(t)) => Constraint::Surface(t),
+            (true, None) => Constraint::Free,
+        }
+    }
+
+    /// `v` with the constrained parts removed: all of it for a kinematic or
+    /// held vertex, the normal part for one resting on a surface.
     #[inline]
     fn filter(&self, r: usize, v: Vec3) -> Vec3 {
-        match (self.free[r] && !self.stuck[r], self.contact[r]) {
-            (false, _) => Vec3::ZERO,
-            (true, Some(t)) => v - t.normal * t.normal.dot(v),
-            (true, None) => v,
+        match self.constraint(r) {
+            Constraint::Kinematic | Constraint::Held(_) => Vec3::ZERO,
+            Constraint::Surface(t) => v - t.normal * t.normal.dot(v),
+            Constraint::Free => v,
         }
     }
 
@@ -219,7 +256,7 @@ impl Rows {
                     count += 1;
                     // The inverse of the filtered block S·D·S on the tangent plane
                     // (S·D⁻¹·S would overshoot where D couples normal and tangent).
-                    let nn = Mat3::from_cols(t.normal * t.normal.x, t.normal * t.normal.y, t.normal * t.normal.z);
+                    let nn = outer(t.normal);
                     let s = Mat3::IDENTITY - nn;
                     let d = self.diag[r];
                     self.pre[r] = s * (s * d * s + nn * d.diagonal().element_sum()).inverse() * s;
@@ -234,10 +271,10 @@ impl Rows {
     pub fn prescribe(&mut self, v0: &[Vec3]) {
         for k in 0..self.len() {
             let i = self.first + k;
-            self.x[k] = match self.contact[k] {
-                Some(t) if self.stuck[k] => t.velocity - v0[i],
-                Some(t) => t.normal * t.normal.dot(t.velocity - v0[i]),
-                None => Vec3::ZERO,
+            self.x[k] = match self.constraint(k) {
+                Constraint::Held(t) => t.velocity - v0[i],
+                Constraint::Surface(t) => t.normal * t.normal.dot(t.velocity - v0[i]),
+                Constraint::Kinematic | Constraint::Free => Vec3::ZERO,
             };
         }
     }
@@ -306,10 +343,10 @@ impl Rows {
     /// The filter S of each of the chunk's vertices as a matrix, into `s`.
     pub fn projectors(&self, s: &mut [Mat3]) {
         for (k, s) in s.iter_mut().enumerate() {
-            *s = match (self.free[k] && !self.stuck[k], self.contact[k]) {
-                (false, _) => Mat3::ZERO,
-                (true, Some(t)) => Mat3::IDENTITY - Mat3::from_cols(t.normal * t.normal.x, t.normal * t.normal.y, t.normal * t.normal.z),
-                (true, None) => Mat3::IDENTITY,
+            *s = match self.constraint(k) {
+                Constraint::Kinematic | Constraint::Held(_) => Mat3::ZERO,
+                Constraint::Surface(t) => Mat3::IDENTITY - outer(t.normal),
+                Constraint::Free => Mat3::IDENTITY,
             };
         }
     }
@@ -325,8 +362,7 @@ impl Rows {
             let m = model.mass()[i];
             add(i, None, si * self.diag[r] * si + (Mat3::IDENTITY - si) * m);
             for e in self.offsets[r] as usize..self.offsets[r + 1] as usize {
-                let c = self.coupling[e];
-                let b = Mat3::from_cols(c.n * c.n.x, c.n * c.n.y, c.n * c.n.z) * c.beta + Mat3::from_diagonal(Vec3::splat(c.gamma));
+                let b = self.coupling[e].block();
                 add(i, Some(self.entry_base + e), -(si * b * s[self.other[e] as usize]));
             }
         }
@@ -386,7 +422,7 @@ impl Rows {
                 count += 1;
             }
         }
-        self.contacts = count;
+        self.newly_held = count;
     }
 
     /// The new velocities v₀ + Δv of the chunk into `v`, each sliding
