@@ -225,7 +225,7 @@ impl Solver {
             };
         }
         if let Some(settings) = control.marbles(model) {
-            report.marbles = self_collision::respond(model, settings, inv_mass, &self.start, state, &mut self.marbles);
+            report.marbles = self_collision::respond(model, settings, inv_mass, &self.start, dt, state, &mut self.marbles);
             laps.lap(&mut profile.marbles);
             if let Some(q) = &contacts
                 && report.marbles.moved > 0

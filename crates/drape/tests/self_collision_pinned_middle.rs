@@ -189,3 +189,49 @@ fn the_full_revert_after_the_pass_cap_leaves_no_overlap_in_a_folding_cloth() {
     }
     assert!(reverted > 0, "the cap was never reached: the fallback went untested");
 }
+
+/// With the default `zero` response the built-in `pinned-middle` cloth (32²,
+/// 1/2400 s) keeps settling after its first contact: it keeps changing shape
+/// rather than freezing, its kinetic energy does not grow back (as it did
+/// when a vertex held back step after step kept the speed it never used, up
+/// to 8 J from 0.3 J) but decays, and it never crosses itself on the way.
+#[test]
+fn the_cloth_keeps_settling_after_it_first_touches_itself() {
+    let (n, dt) = (32u32, 1.0f32 / 2400.0);
+    let pins = vec![PinSpec::fixed(PinSelector::GridCoords(vec![[12, 16], [20, 16]]))];
+    let cloth = ClothSpec::grid(GridSpec::new(1.0, 1.0, n, n)).with_pins(pins);
+    let model = ModelBuilder::new().cloth(cloth).self_collision(Some(MarbleSettings::default())).build().unwrap();
+    let kinetic = |s: &State| s.velocities.iter().zip(model.mass()).map(|(v, m)| 0.5 * m * v.length_squared()).sum::<f32>();
+    let mut state = State::new(&model);
+    let mut solver = Solver::new(&model, SolverSettings::default());
+    let (mut first, mut samples, mut shapes) = (None, Vec::new(), Vec::new());
+    for step in 1..=(SECONDS / dt).round() as u32 {
+        let report = solver.step(&model, &mut state, &Control::NONE, dt).unwrap();
+        if first.is_none() && report.marbles.overlapping_pairs > 0 {
+            first = Some((step, kinetic(&state)));
+        }
+        if step % 120 == 0 {
+            samples.push(kinetic(&state));
+            let crossings = count_self_intersections(&state.positions, &model.triangles());
+            assert_eq!(crossings, 0, "step {step}: {crossings} crossing triangle pairs");
+        }
+        if step % 1200 == 0 {
+            shapes.push(state.positions.clone());
+        }
+    }
+    let (contact_step, at_contact) = first.expect("the cloth never touched itself");
+    // Samples every 0.05 s; the second half second and the last second.
+    let mean = |s: &[f32]| s.iter().sum::<f32>() / s.len() as f32;
+    let (early, late) = (mean(&samples[10..20]), mean(&samples[40..]));
+    let most = samples[10..].iter().fold(0.0f32, |a, &b| a.max(b));
+    let rms = |a: &[Vec3], b: &[Vec3]| (a.iter().zip(b).map(|(p, q)| (*p - *q).length_squared()).sum::<f32>() / a.len() as f32).sqrt();
+    let moved = rms(&shapes[0], &shapes[1]);
+    println!(
+        "first contact at {:.3} s with {at_contact:.3e} J; kinetic energy {early:.3e} J over 0.5-1 s, {late:.3e} J over 2-3 s, at most {most:.3e} J after 0.5 s; rms move from 0.5 s to 1 s {moved:.4} m",
+        contact_step as f32 * dt
+    );
+    assert!(contact_step as f32 * dt < 0.3, "the first contact came late, at step {contact_step}: the windows below assume 0.25 s");
+    assert!(moved > 0.02, "the shape froze after the first contact: vertices moved {moved} m (rms) from 0.5 s to 1 s");
+    assert!(late < 0.2 * early && late > 0.0, "the cloth did not settle: {early} J, then {late} J");
+    assert!(most < at_contact, "kinetic energy came back: {most} J after {at_contact} J at first contact");
+}

@@ -63,15 +63,37 @@ fn back_up_with_zero_velocity_stops_the_sheets_at_two_radii() {
         let dir = if v < 9 { 1.0 } else { -1.0 };
         assert!((y1 - y0) * dir >= 0.0 && (y1 - y0) * dir <= SPEED * DT * 1.0001, "vertex {v}: {y0} -> {y1}");
     }
-    assert!(after.velocities.iter().all(|v| *v == Vec3::ZERO), "{:?}", after.velocities);
-    // At rest they stay at rest: nothing moves in later steps.
+    // Each pair moves on together; equal and opposite momenta leave it at
+    // rest, up to the rounding of (end − backed-up position)/dt.
+    for k in 0..9 {
+        assert!((after.velocities[k] - after.velocities[9 + k]).length() < 1e-7, "pair {k}");
+        assert!(after.velocities[k].length() < 1e-5, "pair {k}: {}", after.velocities[k]);
+    }
+    // At rest they stay at rest: nothing touches or moves in later steps.
     let mut state = after.clone();
     let mut solver = Solver::new(&model, SolverSettings::default());
     for _ in 0..50 {
         let r = solver.step(&model, &mut state, &Control::NONE, DT).unwrap();
         assert_eq!(r.marbles.overlapping_pairs, 0);
     }
-    assert_eq!(state.positions, after.positions);
+    for (p, q) in state.positions.iter().zip(&after.positions) {
+        assert!((*p - *q).length() < 1e-6, "{p} moved from {q}");
+    }
+}
+
+#[test]
+fn back_up_with_zero_velocity_keeps_the_common_sideways_motion() {
+    let drift = 0.3;
+    let model = sheets(MarbleResponse::default(), VelocityResponse::Zero, drift, false);
+    let (_, after, report) = until_contact(&model);
+    assert_eq!(report.marbles.overlapping_pairs, 9);
+    for g in gaps(&after) {
+        assert!((2.0 * R..2.0 * R * 1.001).contains(&g), "gap {g}");
+    }
+    // The approach stops, the sideways motion both share goes on.
+    for (v, vel) in after.velocities.iter().enumerate() {
+        assert!((vel.x - drift).abs() < 1e-5 && vel.y.abs() < 1e-5 && vel.z.abs() < 1e-5, "vertex {v}: {vel}");
+    }
 }
 
 #[test]

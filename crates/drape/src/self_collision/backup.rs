@@ -1,5 +1,6 @@
 //! The back-up response: vertices whose marbles overlap go back along their
-//! straight start → end path until no two marbles overlap.
+//! straight start → end path, seen in the frame that moves with the colliding
+//! vertices, until no two marbles overlap.
 //!
 //! Each pass takes every overlapping pair and finds the largest fraction β of
 //! the two paths (from the back-up target toward the current position) at
@@ -12,16 +13,23 @@
 //! a pair with both ends at their targets does not overlap (the start had no
 //! overlap), so every round sends at least one more vertex back and it ends.
 //!
-//! A pinned vertex cannot move back: its target is its end position. Pairs
-//! that overlap already between their targets ("stuck": the start had an
-//! overlap, a keyframed pin moved into a marble, or the cloth–object response
-//! pushed two vertices together) cannot be resolved by backing up; they are
-//! pushed apart by one separation sweep instead and may remain.
+//! A pinned vertex cannot move back: its target is its end position, which
+//! does not move with the frame. Pairs that overlap already between their
+//! targets ("stuck": the start had an overlap, a keyframed pin moved into a
+//! marble or a free target moved into a pinned one, the cloth–object
+//! response pushed two vertices together, or the frame's shift rounded a
+//! pair that rested at exactly 2r to just below it) cannot be resolved by
+//! backing up; up to [`STUCK_SWEEPS`] separation sweeps push them apart
+//! instead, and any that remain are counted.
 
 use super::exemption::Exempt;
 use super::separate;
 use super::{MARGIN, Workspace};
 use glam::Vec3;
+
+/// Separation sweeps for the pairs that backing up cannot resolve; each
+/// searches again around the vertices it moved.
+const STUCK_SWEEPS: u32 = 4;
 
 /// Largest β ∈ [0, 1] with |d0 + β·(d1 − d0)| ≥ `target` on all of [0, β],
 /// where d0 is the pair's separation at the targets (|d0| ≥ target expected)
@@ -44,10 +52,38 @@ pub(crate) fn first_contact(d0: Vec3, d1: Vec3, target: f32) -> f32 {
     if beta.is_finite() { beta.clamp(0.0, 1.0) as f32 } else { 0.0 }
 }
 
-/// Sets each vertex's back-up target: its start, or its end if pinned.
-pub(crate) fn set_targets(inv_mass: &[f32], start: &[Vec3], positions: &[Vec3], ws: &mut Workspace) {
+/// Sets each vertex's back-up target: its start moved by `shift`, or its end
+/// if pinned. Backing up in the frame that moves with the colliding vertices
+/// ([`common_displacement`]) keeps their common motion (a folded cloth in
+/// free fall keeps falling), and one translation for all free vertices keeps
+/// the distances between their starts, so those targets overlap no more than
+/// the start did (up to rounding; a free target inside a pinned vertex's
+/// marble makes a stuck pair).
+pub(crate) fn set_targets(inv_mass: &[f32], start: &[Vec3], positions: &[Vec3], shift: Vec3, ws: &mut Workspace) {
     ws.base.clear();
-    ws.base.extend(start.iter().zip(positions).zip(inv_mass).map(|((&s, &p), &w)| if w == 0.0 { p } else { s }));
+    ws.base.extend(start.iter().zip(positions).zip(inv_mass).map(|((&s, &p), &w)| if w == 0.0 { p } else { s + shift }));
+}
+
+/// The mass-weighted mean displacement of the free vertices of `ws.pairs`
+/// (each once, summed in f64 in pair order); zero when none is free.
+pub(crate) fn common_displacement(inv_mass: &[f32], start: &[Vec3], positions: &[Vec3], ws: &mut Workspace) -> Vec3 {
+    let (mut sum, mut mass) = (glam::DVec3::ZERO, 0.0f64);
+    for &(i, j) in &ws.pairs {
+        for v in [i as usize, j as usize] {
+            if inv_mass[v] > 0.0 && !ws.flag[v] {
+                ws.flag[v] = true;
+                let m = 1.0 / inv_mass[v] as f64;
+                sum += (positions[v] - start[v]).as_dvec3() * m;
+                mass += m;
+            }
+        }
+    }
+    for &(i, j) in &ws.pairs {
+        ws.flag[i as usize] = false;
+        ws.flag[j as usize] = false;
+    }
+    let shift = if mass > 0.0 { (sum / mass).as_vec3() } else { Vec3::ZERO };
+    if shift.is_finite() { shift } else { Vec3::ZERO }
 }
 
 /// Resolves `ws.pairs` (the overlapping pairs at `positions`) by backing up;
@@ -79,9 +115,9 @@ pub(crate) fn resolve(exempt: &Exempt, inv_mass: &[f32], start: &[Vec3], positio
         ws.contacts.extend_from_slice(&ws.pairs);
         for k in 0..ws.active.len() {
             let v = ws.active[k] as usize;
+            mark_moved(ws, v, positions[v]);
             positions[v] = ws.base[v] + ws.scale[v] * (positions[v] - ws.base[v]);
             ws.scale[v] = 1.0;
-            mark_moved(ws, v);
         }
         ws.find_touching(positions, d, exempt);
     }
@@ -96,10 +132,10 @@ pub(crate) fn resolve(exempt: &Exempt, inv_mass: &[f32], start: &[Vec3], positio
             let (i, j) = ws.pairs[k];
             for v in [i as usize, j as usize] {
                 if positions[v] != ws.base[v] {
+                    mark_moved(ws, v, positions[v]);
                     positions[v] = ws.base[v];
                     ws.reverted += 1;
                     ws.active.push(v as u32);
-                    mark_moved(ws, v);
                 }
             }
         }
@@ -112,9 +148,21 @@ pub(crate) fn resolve(exempt: &Exempt, inv_mass: &[f32], start: &[Vec3], positio
     ws.stuck.sort_unstable();
     ws.stuck.dedup();
     std::mem::swap(&mut ws.pairs, &mut ws.stuck);
-    separate::sweep(inv_mass, start, positions, d, ws);
-    ws.hash.build(positions, d);
-    ws.hash.pairs(positions, d, keep, &mut ws.pairs);
+    for _ in 0..STUCK_SWEEPS {
+        if ws.pairs.is_empty() {
+            break;
+        }
+        separate::sweep(inv_mass, start, positions, d, ws);
+        ws.find_touching(positions, d, exempt);
+    }
+    // Count what is left over all pairs: from the list while it covers the
+    // positions, else from a fresh hash.
+    if ws.list.covers(positions, d) {
+        ws.list.overlapping(positions, &mut ws.pairs);
+    } else {
+        ws.hash.build(positions, d);
+        ws.hash.pairs(positions, d, keep, &mut ws.pairs);
+    }
     ws.pairs.len() as u32
 }
 
@@ -131,10 +179,13 @@ fn split_stuck(ws: &mut Workspace, d2: f32) {
     });
 }
 
+/// Records that vertex `v`, now at `end`, is about to be moved, if it has
+/// not been in this step: the velocity response needs where it was.
 #[inline]
-pub(crate) fn mark_moved(ws: &mut Workspace, v: usize) {
+pub(crate) fn mark_moved(ws: &mut Workspace, v: usize, end: Vec3) {
     if !ws.moved[v] {
         ws.moved[v] = true;
         ws.moved_list.push(v as u32);
+        ws.ends.push(end);
     }
 }

@@ -16,14 +16,18 @@
 //! the pairs a brute-force search finds.
 //!
 //! * [`MarbleResponse::BackUp`] (default) backs the vertices up along their
-//!   straight start → end paths; the time stays at the end of the step.
+//!   straight start → end paths, seen in the frame that moves with the
+//!   colliding vertices; the time stays at the end of the step.
 //!   **Guarantee:** if no two non-exempt marbles overlap at the start of the
-//!   step, none overlaps at its end, whatever the iteration cap. **Where it
-//!   does not hold:** a pinned vertex cannot be backed up (a keyframed pin can
-//!   drive its marble into another, which then stays overlapped if the other
-//!   vertex's start was already inside), pairs that overlapped at the start
-//!   are only pushed apart by a separation sweep, and the cloth–object
-//!   response the solver re-applies afterwards may push vertices together.
+//!   step, none overlaps at its end, whatever the iteration cap, up to the
+//!   rounding of the frame's shift (a pair resting at exactly 2r can start
+//!   a few ulps inside it; separation sweeps push such pairs apart). **Where
+//!   it does not hold:** a pinned vertex cannot be backed up and does not
+//!   move with the frame (a keyframed pin can drive its marble into another,
+//!   and a free vertex's target can land in a pinned one's marble), pairs
+//!   that overlapped at the start are only pushed apart by separation
+//!   sweeps, and the cloth–object response the solver re-applies afterwards
+//!   may push vertices together.
 //!   Such overlaps are counted in [`MarbleStats::remaining_pairs`]; they are
 //!   not sticky, the next steps push them apart. Only end positions are
 //!   checked: a marble that passes entirely through another within one step
@@ -34,7 +38,7 @@
 //! * [`MarbleResponse::Separate`] pushes each pair apart to 2r; no guarantee,
 //!   overlaps may remain after its sweeps.
 //!
-//! Then the moved vertices' velocities are zeroed or bounced
+//! Then each colliding pair's relative velocity is zeroed or bounced
 //! ([`VelocityResponse`]). The all-pairs search runs in parallel chunks whose
 //! pairs are then sorted; everything after it is serial, pairs in sorted
 //! order, so the result does not depend on the thread count. The
@@ -122,8 +126,11 @@ pub struct Workspace {
     pub(crate) contacts: Vec<(u32, u32)>,
     /// Pairs that overlap between their back-up targets.
     pub(crate) stuck: Vec<(u32, u32)>,
-    /// Back-up target of each vertex: its start, or its end if pinned.
+    /// Back-up target of each vertex: its start moved with the colliding
+    /// vertices, or its end if pinned.
     pub(crate) base: Vec<Vec3>,
+    /// Where each vertex of `moved_list` was before the response moved it.
+    pub(crate) ends: Vec<Vec3>,
     /// Per vertex: fraction of its displacement kept in this pass (1 = all).
     pub(crate) scale: Vec<f32>,
     /// Per vertex: moved in this step.
@@ -144,6 +151,7 @@ impl Workspace {
         self.moved.resize(n, false);
         self.flag.resize(n, false);
         self.moved_list.clear();
+        self.ends.clear();
         self.contacts.clear();
         self.stuck.clear();
         self.passes = 0;
@@ -186,47 +194,49 @@ pub fn overlapping_pairs(model: &Model, settings: &MarbleSettings, positions: &[
     ws.hash.pairs(positions, d, |a, b| exempt.collides(a, b), out);
 }
 
-/// Finds and resolves overlapping marbles at the end of a step. `start` holds
-/// the positions at the start of the step; vertices with `inv_mass` 0
-/// (pinned or held) are never moved.
-pub(crate) fn respond(model: &Model, settings: &MarbleSettings, inv_mass: &[f32], start: &[Vec3], state: &mut State, ws: &mut Workspace) -> MarbleStats {
+/// Finds and resolves overlapping marbles at the end of a step of `dt`
+/// seconds. `start` holds the positions at the start of the step; vertices
+/// with `inv_mass` 0 (pinned or held) are never moved.
+pub(crate) fn respond(model: &Model, settings: &MarbleSettings, inv_mass: &[f32], start: &[Vec3], dt: f32, state: &mut State, ws: &mut Workspace) -> MarbleStats {
     let d = 2.0 * settings.radius_m();
     if d.is_nan() || d <= 0.0 {
         return MarbleStats::default(); // not validated: nothing to do
     }
     ws.prepare(model.vertex_count());
     let backing_up = matches!(settings.response, MarbleResponse::BackUp { .. });
-    if backing_up {
-        backup::set_targets(inv_mass, start, &state.positions, ws);
-    }
     let exempt = Exempt::new(model, settings);
     let keep = |a: u32, b: u32| exempt.collides(a, b);
-    // The list must cover the end positions and, for the back-up, the
-    // targets: the backed-up positions lie between the two.
-    let covered = |ws: &Workspace| !backing_up || ws.list.covers(&ws.base, d);
     ws.list.set_drift(&state.positions);
-    let rebuilds = if ws.list.covers(&state.positions, d) && covered(ws) {
-        0
-    } else {
+    let mut rebuilds = 0;
+    if !ws.list.covers(&state.positions, d) {
         ws.list.rebuild(&mut ws.hash, &state.positions, d, keep);
-        1
-    };
-    ws.finder = if covered(ws) { Finder::List } else { Finder::Hash };
-    match ws.finder {
-        Finder::List => ws.list.overlapping(&state.positions, &mut ws.pairs),
-        // The hash was just rebuilt over these positions, with a longer reach.
-        Finder::Hash => ws.hash.pairs(&state.positions, d, keep, &mut ws.pairs),
+        rebuilds = 1;
     }
+    ws.list.overlapping(&state.positions, &mut ws.pairs);
     let found = ws.pairs.len() as u32;
     if found == 0 {
         return MarbleStats { rebuilds, ..MarbleStats::default() };
+    }
+    // The list must also cover the back-up targets: the backed-up positions
+    // lie between them and the end positions.
+    ws.finder = Finder::List;
+    if backing_up {
+        let shift = backup::common_displacement(inv_mass, start, &state.positions, ws);
+        backup::set_targets(inv_mass, start, &state.positions, shift, ws);
+        if !ws.list.covers(&ws.base, d) && rebuilds == 0 {
+            ws.list.rebuild(&mut ws.hash, &state.positions, d, keep);
+            rebuilds = 1;
+        }
+        if !ws.list.covers(&ws.base, d) {
+            ws.finder = Finder::Hash;
+        }
     }
     let positions = &mut state.positions;
     let remaining = match settings.response {
         MarbleResponse::BackUp { max_iterations } => backup::resolve(&exempt, inv_mass, start, positions, max_iterations, d, ws),
         MarbleResponse::Separate { iterations } => separate::resolve(&exempt, inv_mass, start, positions, iterations, d, ws),
     };
-    velocity::apply(settings.velocity, inv_mass, &state.positions, &mut state.velocities, ws);
+    velocity::apply(settings.velocity, inv_mass, dt, &state.positions, &mut state.velocities, ws);
     for &v in &ws.moved_list {
         ws.moved[v as usize] = false;
     }

@@ -20,22 +20,23 @@ pub(crate) fn sweep(inv_mass: &[f32], start: &[Vec3], positions: &mut [Vec3], d:
         let (i, j) = (ws.pairs[k].0 as usize, ws.pairs[k].1 as usize);
         let (wi, wj) = (inv_mass[i], inv_mass[j]);
         let delta = positions[j] - positions[i];
-        let dist = delta.length();
-        if wi + wj == 0.0 || dist >= d {
+        // The same test as the searches' (squared), so a pair they report is never skipped.
+        if wi + wj == 0.0 || delta.length_squared() >= d * d {
             continue;
         }
+        let dist = delta.length();
         // Coincident vertices: part them along their start-of-step offset, or +Y.
         let n = delta.try_normalize().or_else(|| (start[j] - start[i]).try_normalize()).unwrap_or(Vec3::Y);
         let push = n * ((target - dist) / (wi + wj));
-        positions[i] -= push * wi;
-        positions[j] += push * wj;
         for (v, w) in [(i, wi), (j, wj)] {
             if w > 0.0 && !ws.flag[v] {
                 ws.flag[v] = true;
                 ws.active.push(v as u32);
-                mark_moved(ws, v);
+                mark_moved(ws, v, positions[v]);
             }
         }
+        positions[i] -= push * wi;
+        positions[j] += push * wj;
     }
     for &v in &ws.active {
         ws.flag[v as usize] = false;

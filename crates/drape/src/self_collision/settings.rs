@@ -123,23 +123,20 @@ impl Default for MarbleResponse {
 /// What happens to the velocities of the vertices the response moved.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum VelocityResponse {
-    /// The default, the notes' simplest choice: moved vertices come to rest.
-    /// It damps contacts strongly, so folds settle instead of bouncing. Rest
-    /// is in the world's frame: where a cloth that nothing holds presses on
-    /// itself (a crumpled fold), its touching vertices are stopped at every
-    /// step and the cloth hangs in mid-air. Cloths of 21² to 28² vertices
-    /// that slid off a frictionless sphere and crumpled in free fall ended
-    /// hovering at 7 of 9 sizes; with `Bounce { restitution: 0.0 }` all kept
-    /// falling (it costs time: scene 2 at 128² ran 0.46× as fast over its
-    /// first 6000 substeps, 6 alternating runs, and 0.71× over the full
-    /// 1.5 s, one run each; its contacts last longer). For cloth in flight use `Bounce`.
+    /// The default, the notes' simplest choice: backed-up vertices stop
+    /// relative to each other. Each moved vertex first loses the velocity of
+    /// the displacement the response took back ((end − moved)/dt), then each
+    /// colliding pair's relative velocity goes to zero, its momentum kept: the
+    /// pair moves on with its common velocity. Folds settle, and a cloth that
+    /// falls onto itself keeps falling (stopping in the world's frame made
+    /// crumpled cloths hover in mid-air).
     #[default]
     Zero,
     /// For each colliding pair, the relative velocity along the line between
     /// the two vertices, if they approach, is reversed and scaled by
     /// `restitution` (dimensionless, in [0, 1]: 0 stops the approach, 1 is an
     /// elastic bounce), shared in proportion to inverse mass. Tangential
-    /// velocity is kept.
+    /// velocity is kept: layers slide freely over each other.
     Bounce { restitution: f32 },
 }
 

@@ -4,33 +4,49 @@ use super::Workspace;
 use super::settings::VelocityResponse;
 use glam::Vec3;
 
-/// `Zero`: every moved vertex comes to rest. `Bounce { e }`: for every pair
-/// that collided in the step (sorted, once each, in order), if the two
-/// approach along n = (x_j − x_i)/|x_j − x_i|, the impulse that turns their
-/// relative normal velocity u into −e·u is shared in proportion to inverse
-/// mass; tangential velocity is untouched.
-pub(crate) fn apply(response: VelocityResponse, inv_mass: &[f32], positions: &[Vec3], velocities: &mut [Vec3], ws: &mut Workspace) {
-    match response {
-        VelocityResponse::Zero => {
-            for &v in &ws.moved_list {
-                velocities[v as usize] = Vec3::ZERO;
-            }
+/// Every pair that collided in the step, sorted, once each, in order, gets an
+/// impulse shared in proportion to inverse mass (a pinned vertex keeps its
+/// velocity), so the pair's momentum is kept. Both responses depend only on
+/// relative positions and velocities: adding a common velocity to the scene
+/// adds it to the result.
+///
+/// `Zero`: first every moved vertex loses the velocity of the displacement
+/// the response took back, (end − moved)/dt, so velocity and motion agree (a
+/// vertex held back step after step does not gather speed it never uses);
+/// then each pair's relative velocity goes to zero, the two move on together.
+/// `Bounce { e }`: if the two approach along n = (x_j − x_i)/|x_j − x_i|,
+/// their relative normal velocity u becomes −e·u; tangential velocity is
+/// untouched.
+pub(crate) fn apply(response: VelocityResponse, inv_mass: &[f32], dt: f32, positions: &[Vec3], velocities: &mut [Vec3], ws: &mut Workspace) {
+    if response == VelocityResponse::Zero && dt > 0.0 {
+        for (&v, &end) in ws.moved_list.iter().zip(&ws.ends) {
+            let v = v as usize;
+            velocities[v] -= (end - positions[v]) / dt;
         }
-        VelocityResponse::Bounce { restitution } => {
-            ws.contacts.sort_unstable();
-            ws.contacts.dedup();
-            for &(i, j) in &ws.contacts {
-                let (i, j) = (i as usize, j as usize);
-                let (wi, wj) = (inv_mass[i], inv_mass[j]);
-                let Some(n) = (positions[j] - positions[i]).try_normalize() else { continue };
-                let u = (velocities[j] - velocities[i]).dot(n);
-                if u >= 0.0 || wi + wj == 0.0 {
+    }
+    ws.contacts.sort_unstable();
+    ws.contacts.dedup();
+    for &(i, j) in &ws.contacts {
+        let (i, j) = (i as usize, j as usize);
+        let (wi, wj) = (inv_mass[i], inv_mass[j]);
+        if wi + wj == 0.0 {
+            continue;
+        }
+        let relative = velocities[j] - velocities[i];
+        let impulse = match response {
+            VelocityResponse::Zero => relative / (wi + wj),
+            VelocityResponse::Bounce { restitution } => {
+                let Some(n) = (positions[j] - positions[i]).try_normalize() else {
+                    continue;
+                };
+                let u = relative.dot(n);
+                if u >= 0.0 {
                     continue;
                 }
-                let impulse = n * ((1.0 + restitution) * u / (wi + wj));
-                velocities[i] += impulse * wi;
-                velocities[j] -= impulse * wj;
+                n * ((1.0 + restitution) * u / (wi + wj))
             }
-        }
+        };
+        velocities[i] += impulse * wi;
+        velocities[j] -= impulse * wj;
     }
 }
