@@ -89,6 +89,10 @@ pub(crate) trait Isa: Copy {
     /// √`bound2` of `centre`: d² = (dx·dx + dy·dy) + dz·dz ≤ `bound2`, in
     /// that order (false for NaN).
     fn mask_within(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], centre: [f32; 3], bound2: f32) -> u32;
+    /// Bit l set when the point (`x[l]`, `y[l]`, `z[l]`) lies on the side of
+    /// the plane n·p = `offset` that n points away from, or on it:
+    /// (nx·x + ny·y) + nz·z ≤ `offset`, in that order (false for NaN).
+    fn mask_below(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], normal: [f32; 3], offset: f32) -> u32;
 }
 
 /// Lane by lane: any processor.
@@ -156,6 +160,14 @@ impl Isa for Plain {
         }
         m
     }
+    #[inline(never)]
+    fn mask_below(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], normal: [f32; 3], offset: f32) -> u32 {
+        let mut m = 0;
+        for l in 0..16 {
+            m |= (((normal[0] * x[l] + normal[1] * y[l]) + normal[2] * z[l] <= offset) as u32) << l;
+        }
+        m
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -186,6 +198,11 @@ impl Isa for Avx512 {
         // SAFETY: as above.
         unsafe { avx512::mask_within(x, y, z, centre, bound2) }
     }
+    #[inline(always)]
+    fn mask_below(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], normal: [f32; 3], offset: f32) -> u32 {
+        // SAFETY: as above.
+        unsafe { avx512::mask_below(x, y, z, normal, offset) }
+    }
 }
 
 /// Off x86-64 an `Avx512` cannot exist: its methods are never called.
@@ -209,6 +226,9 @@ impl Isa for Avx512 {
         match self.0 {}
     }
     fn mask_within(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: [f32; 3], _: f32) -> u32 {
+        match self.0 {}
+    }
+    fn mask_below(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: [f32; 3], _: f32) -> u32 {
         match self.0 {}
     }
 }
@@ -301,6 +321,17 @@ mod avx512 {
         _mm512_cmp_ps_mask::<_CMP_LE_OQ>(d2, _mm512_set1_ps(bound2)) as u32
     }
 
+    /// [`super::Isa::mask_below`].
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    pub(super) fn mask_below(x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], normal: [f32; 3], offset: f32) -> u32 {
+        // SAFETY: 16-float loads from 16-float arrays.
+        let (xv, yv, zv) = unsafe { (_mm512_loadu_ps(x.as_ptr()), _mm512_loadu_ps(y.as_ptr()), _mm512_loadu_ps(z.as_ptr())) };
+        let xy = _mm512_add_ps(_mm512_mul_ps(_mm512_set1_ps(normal[0]), xv), _mm512_mul_ps(_mm512_set1_ps(normal[1]), yv));
+        let h = _mm512_add_ps(xy, _mm512_mul_ps(_mm512_set1_ps(normal[2]), zv));
+        _mm512_cmp_ps_mask::<_CMP_LE_OQ>(h, _mm512_set1_ps(offset)) as u32
+    }
+
     /// [`super::Isa::mask_nonzero`].
     #[inline]
     #[target_feature(enable = "avx512f")]
@@ -353,6 +384,14 @@ mod tests {
             assert_eq!(got, want, "{name}, bound² {bound2}: {got:016b} against {want:016b}");
         }
         assert_ne!(isa.mask_within(&x, &y, &z, [1.0, 0.0, 0.0], 4.0) & (1 << 4), 0, "{name}: a point exactly on the bound is within");
+        // The same points against tilted planes; lane 4, (3, 0, 0), lies on n·p = 1.5 for n = (0.5, 0, 0.8).
+        for (normal, offset) in [([0.0, 1.0, 0.0], -1.0), ([0.5, 0.0, 0.8], 1.5), ([0.6, -0.8, 0.0], 0.3), ([0.0, 0.0, 1.0], f32::NAN)] {
+            let want = (0..16).fold(0u32, |m, l| m | ((((normal[0] * x[l] + normal[1] * y[l]) + normal[2] * z[l] <= offset) as u32) << l));
+            let got = isa.mask_below(&x, &y, &z, normal, offset);
+            assert_eq!(got, want, "{name}, plane {normal:?} = {offset}: {got:016b} against {want:016b}");
+        }
+        assert_ne!(isa.mask_below(&x, &y, &z, [0.5, 0.0, 0.8], 1.5) & (1 << 4), 0, "{name}: a point exactly on the plane is below");
+        assert_eq!(isa.mask_below(&x, &y, &z, [1.0, 0.0, 0.0], 100.0) & (1 << 7), 0, "{name}: NaN is never below");
     }
 
     #[test]

@@ -297,3 +297,37 @@ fn many_colliders_act_as_the_one_that_touches() {
     assert_eq!(alone.positions, crowd.positions);
     assert_eq!(alone.velocities, crowd.velocities);
 }
+
+/// With a few colliders (the per-step frames on the stack), the block path
+/// takes the lanes near the unmoving sphere and no other collider, the
+/// per-vertex path the rest. The oracle is the per-vertex path alone, which
+/// more than 16 colliders force: a ball resting on a floor, a tilted plane
+/// and a box the cloth also reaches, and far colliders, give the same bits
+/// both ways; and a floor and a box the cloth never reaches change nothing.
+#[test]
+fn a_sphere_among_other_colliders_gives_the_bits_of_the_per_vertex_path() {
+    let ball = || collider(Shape::Sphere { radius: 0.3 }, Pose::at(Vec3::new(0.05, -0.35, 0.0)), Response::Friction(0.4));
+    let floor = |y: f32| collider(Shape::Plane, Pose::at(Vec3::new(0.0, y, 0.0)), Response::Friction(0.6));
+    let tilted = || collider(Shape::Plane, Pose::new(Vec3::new(0.0, -0.55, -0.4), Quat::from_rotation_x(0.4)), Response::Slide);
+    let block = |x: f32| collider(Shape::Box { half_extents: Vec3::new(0.1, 0.2, 0.1) }, Pose::new(Vec3::new(x, -0.5, 0.2), Quat::from_rotation_y(0.5)), Response::Stick);
+    let far = |k: usize| collider(Shape::Sphere { radius: 0.1 }, Pose::at(Vec3::new(10.0 + k as f32, 5.0, 0.0)), Response::Slide);
+    let run = |colliders: Vec<drape::collide::Collider>| {
+        let m = model(square(1.0, 17, Vec3::ZERO), colliders);
+        let mut state = State::new(&m);
+        let contacts = run_checked(&m, &mut state, DT, 900, DEPTH);
+        (state, contacts)
+    };
+    let touching = || vec![floor(-0.3), ball(), tilted(), block(0.45)];
+    let (mixed, c_mixed) = run(touching());
+    let (plain, c_plain) = run(touching().into_iter().chain((0..14).map(far)).collect());
+    assert!(c_mixed > 20 && c_mixed == c_plain, "{c_mixed} and {c_plain} contacts");
+    assert!(mixed.positions.iter().any(|p| p.y < -0.29), "the cloth never reached the floor: the test would not mix the paths");
+    assert_eq!(mixed.positions, plain.positions);
+    assert_eq!(mixed.velocities, plain.velocities);
+
+    let (alone, c_alone) = run(vec![ball()]);
+    let (untouched, c_untouched) = run(vec![floor(-5.0), block(30.0), ball()]);
+    assert!(c_alone > 20 && c_alone == c_untouched, "{c_alone} and {c_untouched} contacts");
+    assert_eq!(alone.positions, untouched.positions);
+    assert_eq!(alone.velocities, untouched.velocities);
+}

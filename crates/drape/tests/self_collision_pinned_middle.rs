@@ -212,7 +212,7 @@ fn the_cloth_keeps_settling_after_it_first_touches_itself() {
         }
         if step % 120 == 0 {
             samples.push(kinetic(&state));
-            let crossings = count_self_intersections(&state.positions, &model.triangles());
+            let crossings = count_self_intersections(&state.positions, model.triangles());
             assert_eq!(crossings, 0, "step {step}: {crossings} crossing triangle pairs");
         }
         if step % 1200 == 0 {

@@ -16,7 +16,7 @@
 //! Shared by `benches/step.rs` and `examples/peer_scene.rs` (through `#[path]`).
 #![allow(dead_code)]
 
-use drape::collide::{Collider, Pose, Response, Shape};
+use drape::collide::{Collider, ColliderMotion, Pose, Response, Shape};
 use drape::self_collision::{MarbleResponse, MarbleSettings};
 use drape::*;
 
@@ -68,8 +68,43 @@ pub fn model(scene: u32, n: u32, marbles: Marbles) -> Model {
     finish(scene_builder(scene, n, marbles))
 }
 
+/// Scene 1's cloth with other colliders in place of its sphere: a
+/// comma-separated list of `sphere` (the benchmark's), `moving-sphere` (it,
+/// moving at 1 µm/s), `box` (a cube of the sphere's size at its place,
+/// turned 30° about z), `plane` (a floor 2 m below, never touched). For the
+/// speed of the general collider paths against the lone sphere's.
+pub fn scene1_with(n: u32, colliders: &str) -> Result<Model, String> {
+    let (spec, mut b) = cloth_and_forces(1, n);
+    for (k, name) in colliders.split(',').enumerate() {
+        let field = format!("collider[{k}]");
+        let ball = Shape::Sphere { radius: SPHERE_RADIUS };
+        let c = match name {
+            "sphere" => Collider::fixed("ball", ball, Pose::at(SPHERE_CENTRE), Response::Slide, &field),
+            "moving-sphere" => {
+                Collider::new("ball", ball, ColliderMotion::Velocity { start: Pose::at(SPHERE_CENTRE), linear: Vec3::new(1e-6, 0.0, 0.0), angular: Vec3::ZERO }, Response::Slide, 0.0, &field)
+            }
+            "box" => Collider::fixed("box", Shape::Box { half_extents: Vec3::splat(SPHERE_RADIUS) }, Pose::new(SPHERE_CENTRE, Quat::from_rotation_z(30f32.to_radians())), Response::Slide, &field),
+            // The plane's normal is its frame's +Y: turned onto +Z, the scene's up.
+            "plane" => Collider::fixed("floor", Shape::Plane, Pose::new(Vec3::new(0.0, 0.0, -2.0), Quat::from_rotation_x(90f32.to_radians())), Response::Slide, &field),
+            other => return Err(format!("--colliders: {other:?} is not one of sphere, moving-sphere, box, plane")),
+        };
+        b = b.collider(c.map_err(|e| e.to_string())?);
+    }
+    Ok(finish((spec, b, Marbles::Off)))
+}
+
 /// The cloth, the rest of the scene, and the marbles, to be built by [`finish`].
 fn scene_builder(scene: u32, n: u32, marbles: Marbles) -> (ClothSpec, ModelBuilder, Marbles) {
+    let (spec, mut b) = cloth_and_forces(scene, n);
+    if scene == 1 {
+        let ball = Collider::fixed("ball", Shape::Sphere { radius: SPHERE_RADIUS }, Pose::at(SPHERE_CENTRE), Response::Slide, "collider[0]").expect("the benchmark sphere is valid");
+        b = b.collider(ball);
+    }
+    (spec, b, marbles)
+}
+
+/// The scene's cloth with its pins, and the forces.
+fn cloth_and_forces(scene: u32, n: u32) -> (ClothSpec, ModelBuilder) {
     let mut grid = GridSpec::new(1.0, 1.0, n, n);
     grid.origin = Vec3::new(-0.5, -0.5, 0.0);
     grid.u = Vec3::X;
@@ -84,13 +119,8 @@ fn scene_builder(scene: u32, n: u32, marbles: Marbles) -> (ClothSpec, ModelBuild
     let z = 0.05 * std::f32::consts::SQRT_2;
     spec.damping = Damping { structural: z, shear: z, bend: z };
     spec.pins = vec![PinSpec::fixed(PinSelector::Vertices(pinned(n, scene)))];
-    let mut b = ModelBuilder::new().forces(ForceParams { gravity: Vec3::new(0.0, 0.0, -9.81), drag: 0.2, ..ForceParams::default() });
-    if scene == 1 {
-        let ball = Collider::fixed("ball", Shape::Sphere { radius: SPHERE_RADIUS }, Pose::at(SPHERE_CENTRE), Response::Slide, "collider[0]")
-            .expect("the benchmark sphere is valid");
-        b = b.collider(ball);
-    }
-    (spec, b, marbles)
+    let b = ModelBuilder::new().forces(ForceParams { gravity: Vec3::new(0.0, 0.0, -9.81), drag: 0.2, ..ForceParams::default() });
+    (spec, b)
 }
 
 fn finish((spec, b, marbles): (ClothSpec, ModelBuilder, Marbles)) -> Model {

@@ -36,15 +36,32 @@ pub(crate) struct ContactQuery<'m> {
     stack: [Option<Active<'m>>; STACK_FRAMES],
     heap: Vec<Active<'m>>,
     len: usize,
-    /// World-space bounding ball (centre, (radius + thickness)²) of each
-    /// collider at t1; `None` for unbounded ones (planes). Only the first
-    /// STACK_FRAMES colliders are pre-tested; with more, every lane is a candidate.
-    bounds: [Option<(Vec3, f32)>; STACK_FRAMES],
+    /// Where each collider, grown by its thickness, can be at t1. Only the
+    /// first STACK_FRAMES colliders are pre-tested; with more, every lane is
+    /// a candidate.
+    bounds: [Bound; STACK_FRAMES],
     passes: u32,
-    /// The only collider, when it is a sphere that neither moves nor turns:
-    /// blocks of vertices are then resolved all at once.
-    sphere: Option<SphereBlock>,
+    /// The first collider that is a sphere neither moving nor turning, and
+    /// its place in `bounds`: blocks of vertices near it and no other
+    /// collider are resolved all at once.
+    sphere: Option<(usize, SphereBlock)>,
 }
+
+/// A world-space region at t1 that holds every end-of-step position a
+/// collider can be in contact with.
+#[derive(Debug, Clone, Copy)]
+enum Bound {
+    /// A ball: centre, (radius + thickness)².
+    Ball(Vec3, f32),
+    /// A half-space n·x ≤ offset (a plane grown by its thickness, with a
+    /// margin for the rounding of the collider-frame test).
+    Below(Vec3, f32),
+}
+
+/// How far above a plane's grown surface a vertex still counts as a
+/// candidate [m]: far more than the rounding of the collider-frame test of
+/// coordinates within kilometres of the origin, and too thin to cost anything.
+const PLANE_MARGIN: f32 = 1e-3;
 
 impl<'m> ContactQuery<'m> {
     /// The model's colliders between `t0` and `t1` [s] as `control` leaves
@@ -59,7 +76,7 @@ impl<'m> ContactQuery<'m> {
             let response = control.response.and_then(|r| r.validated("response").ok()).unwrap_or(c.response());
             ctl.enabled.then_some(Active { collider: c, frame, response })
         });
-        let mut q = ContactQuery { stack: [None; STACK_FRAMES], heap: Vec::new(), len: 0, bounds: [None; STACK_FRAMES], passes: passes.max(1), sphere: None };
+        let mut q = ContactQuery { stack: [None; STACK_FRAMES], heap: Vec::new(), len: 0, bounds: [Bound::Ball(Vec3::ZERO, 0.0); STACK_FRAMES], passes: passes.max(1), sphere: None };
         for a in active {
             if q.len < STACK_FRAMES {
                 q.stack[q.len] = Some(a);
@@ -75,14 +92,20 @@ impl<'m> ContactQuery<'m> {
             return None;
         }
         for (k, a) in q.stack.iter().flatten().enumerate() {
-            let c = a.collider;
-            q.bounds[k] = c.shape().bounding_ball().map(|(centre, r)| (a.frame.world(centre), (r + c.thickness()).powi(2)));
-        }
-        if let [Some(a), None, ..] = q.stack
-            && let Shape::Sphere { radius } = a.collider.shape()
-            && let Some(centre) = a.frame.fixed_translation()
-        {
-            q.sphere = Some(SphereBlock { centre: centre.to_array(), radius: *radius, thickness: a.collider.thickness(), response: a.response });
+            let (c, f) = (a.collider, &a.frame);
+            q.bounds[k] = match c.shape().bounding_ball() {
+                Some((centre, r)) => Bound::Ball(f.world(centre), (r + c.thickness()).powi(2)),
+                None => {
+                    let n = f.rotate(Vec3::Y);
+                    Bound::Below(n, n.dot(f.world(Vec3::ZERO)) + c.thickness() + PLANE_MARGIN)
+                }
+            };
+            if q.sphere.is_none()
+                && let Shape::Sphere { radius } = c.shape()
+                && let Some(centre) = f.fixed_translation()
+            {
+                q.sphere = Some((k, SphereBlock { centre: centre.to_array(), radius: *radius, thickness: c.thickness(), response: a.response }));
+            }
         }
         Some(q)
     }
@@ -91,29 +114,38 @@ impl<'m> ContactQuery<'m> {
         &self.stack[..self.len.min(STACK_FRAMES)]
     }
 
-    /// Bit l set when lane l of the block of end-of-step positions `x` may be
-    /// in contact with some collider (inside its bounding ball).
+    /// For the block of end-of-step positions `x`: bit l of the first mask
+    /// set when lane l may be in contact with some collider, of the second
+    /// when with some collider other than the block path's sphere.
     #[inline(always)]
-    pub fn candidates(&self, isa: impl crate::simd::Isa, x: [&[f32; LANES]; 3]) -> u32 {
+    pub fn candidates(&self, isa: impl crate::simd::Isa, x: [&[f32; LANES]; 3]) -> (u32, u32) {
         if self.len > STACK_FRAMES {
-            return u32::MAX;
+            return (u32::MAX, u32::MAX);
         }
-        let mut mask = 0u32;
-        for b in &self.bounds[..self.len] {
-            let Some((c, reach2)) = *b else { return u32::MAX };
-            mask |= isa.mask_within(x[0], x[1], x[2], c.to_array(), reach2);
+        let (mut near, mut others) = (0u32, 0u32);
+        let block = self.sphere.map(|(k, _)| k);
+        for (k, b) in self.bounds[..self.len].iter().enumerate() {
+            let mask = match *b {
+                Bound::Ball(c, reach2) => isa.mask_within(x[0], x[1], x[2], c.to_array(), reach2),
+                Bound::Below(n, offset) => isa.mask_below(x[0], x[1], x[2], n.to_array(), offset),
+            };
+            near |= mask;
+            if block != Some(k) {
+                others |= mask;
+            }
         }
-        mask
+        (near, others)
     }
 
     /// Resolves the lanes `todo` of a block of end-of-step positions and
     /// velocities `x`, `v` (start-of-step `s`) all at once where the scene
-    /// allows it (a lone unmoving sphere); returns the lanes left for
-    /// [`Self::resolve`], one by one: all of `todo` otherwise.
+    /// allows it (lanes near an unmoving sphere and no other collider, not
+    /// in `others`); returns the lanes left for [`Self::resolve`], one by
+    /// one: all of `todo` otherwise.
     #[inline(always)]
-    pub fn resolve_block(&self, todo: u32, s: [&[f32; LANES]; 3], x: &mut [[f32; LANES]; 3], v: &mut [[f32; LANES]; 3], stats: &mut ContactStats) -> u32 {
+    pub fn resolve_block(&self, todo: u32, others: u32, s: [&[f32; LANES]; 3], x: &mut [[f32; LANES]; 3], v: &mut [[f32; LANES]; 3], stats: &mut ContactStats) -> u32 {
         match &self.sphere {
-            Some(sphere) if todo != 0 => sphere.resolve(todo, self.passes, s, x, v, stats),
+            Some((_, sphere)) if todo & !others != 0 => sphere.resolve(todo & !others, self.passes, s, x, v, stats) | (todo & others),
             _ => todo,
         }
     }
@@ -121,7 +153,7 @@ impl<'m> ContactQuery<'m> {
     /// The block path's sphere, if the scene has one.
     #[cfg(test)]
     pub(super) fn sphere_block(&self) -> Option<&SphereBlock> {
-        self.sphere.as_ref()
+        self.sphere.as_ref().map(|(_, b)| b)
     }
 
     /// Resolves one free vertex: start-of-step position `s`, end-of-step `x`, `v`.
