@@ -9,7 +9,8 @@
 //! --bend moduli [N/m]); any scene takes --integrator NAME, --dt DT [s], and
 //! for an implicit integrator --tolerance and --max-iterations. Scene 1
 //! takes --colliders LIST (sphere, moving-sphere, box, plane; default the
-//! lone sphere) for the speed of the general collider paths.
+//! lone sphere) for the speed of the general collider paths, or --mesh
+//! (its cloth as a mesh of the same vertices: the mesh cloths' path).
 //! To time two builds against each other, alternate their binaries
 //! (`bench/ab.sh`).
 
@@ -33,6 +34,7 @@ fn main() {
     rayon::ThreadPoolBuilder::new().num_threads(threads).build_global().expect("one global thread pool");
     let model = match scene {
         3 => peer_scenes::stiff_drape(n, num("--membrane", 2e4) as f32, num("--shear", 2e3) as f32, num("--bend", 20.0) as f32),
+        1 if args.iter().any(|a| a == "--mesh") => peer_scenes::scene1_mesh(n),
         1 if opt("--colliders").is_some() => peer_scenes::scene1_with(n, &opt("--colliders").unwrap_or_default()).unwrap_or_else(|e| panic!("{e}")),
         _ => peer_scenes::model(scene, n, marbles),
     };

@@ -14,16 +14,18 @@
 //! slower than the vectorised ones.
 //!
 //! The few steps the compiler does not vectorise well by itself (the
-//! AoS ↔ SoA copies and the lane masks) are the methods of an [`Isa`]: each
-//! copy of a kernel gets its own as a value, [`Avx512`] in the AVX-512 copy
-//! and [`Plain`] (lane by lane) in the others, so the choice is made once
+//! AoS ↔ SoA copies, the lane masks and the gathers) are the methods of an [`Isa`]: each
+//! copy of a kernel gets its own as a value, [`Avx512`] in the AVX-512 copy,
+//! [`Avx2`] in the AVX2 one and [`Plain`] (lane by lane) in the plain one
+//! (the gathers of the mesh cloths' springs are their own instructions in
+//! the first two), so the choice is made once
 //! per kernel call and the AVX-512 versions inline into the kernel rather
 //! than being chosen at every block.
 
 /// `multiversion!(fn name<G: Bound>(args) -> R => body)` defines `name`,
 /// which calls the `#[inline(always)]` function `body(isa, args)` through a
 /// copy compiled for AVX-512F (with `isa` = [`Avx512`]) or for AVX2 with FMA
-/// (with [`Plain`]) when the processor has it, else plainly (with [`Plain`]).
+/// (with [`Avx2`]) when the processor has it, else plainly (with [`Plain`]).
 macro_rules! multiversion {
     ($(#[$m:meta])* $vis:vis fn $name:ident $(<$($g:ident: $b:path),*>)? ($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? => $body:ident) => {
         $(#[$m])*
@@ -37,7 +39,8 @@ macro_rules! multiversion {
                 }
                 #[target_feature(enable = "avx2,fma")]
                 fn mid $(<$($g: $b),*>)? ($($arg: $ty),*) $(-> $ret)? {
-                    $body(crate::simd::Plain, $($arg),*)
+                    // SAFETY: `mid` is only called once AVX2 and FMA are detected (below).
+                    $body(unsafe { crate::simd::Avx2::new_unchecked() }, $($arg),*)
                 }
                 let narrowest = crate::simd::forced();
                 if narrowest == 0 && std::arch::is_x86_feature_detected!("avx512f") {
@@ -93,11 +96,40 @@ pub(crate) trait Isa: Copy {
     /// the plane n·p = `offset` that n points away from, or on it:
     /// (nx·x + ny·y) + nz·z ≤ `offset`, in that order (false for NaN).
     fn mask_below(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], normal: [f32; 3], offset: f32) -> u32;
+    /// The points `flat[3·j]`, `flat[3·j + 1]`, `flat[3·j + 2]` for
+    /// j = `index[l]`, as x, y, z lanes.
+    ///
+    /// # Safety
+    /// 3·`index[l]` + 2 < `flat.len()` ≤ `i32::MAX` for every lane.
+    unsafe fn gather3(self, flat: &[f32], index: &[u32; 16]) -> [[f32; 16]; 3];
 }
 
 /// Lane by lane: any processor.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Plain;
+
+/// [`Plain`]'s steps, compiled with AVX2 and FMA, and AVX2's gather
+/// instruction for [`Isa::gather3`]. A value exists only where the processor
+/// has AVX2 and FMA (the promise of [`Avx2::new_unchecked`]); off x86-64
+/// the type has no values at all.
+#[derive(Clone, Copy, Debug)]
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))] // never made there, by design
+pub(crate) struct Avx2(#[cfg(target_arch = "x86_64")] (), #[cfg(not(target_arch = "x86_64"))] std::convert::Infallible);
+
+#[cfg(target_arch = "x86_64")]
+impl Avx2 {
+    /// # Safety
+    /// The processor must support AVX2 and FMA.
+    #[inline(always)]
+    pub(crate) unsafe fn new_unchecked() -> Avx2 {
+        Avx2(())
+    }
+    /// `Some` where the processor supports AVX2 and FMA.
+    #[cfg(test)]
+    pub(crate) fn detect() -> Option<Avx2> {
+        (std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")).then_some(Avx2(()))
+    }
+}
 
 /// AVX-512F shuffles and mask comparisons. A value exists only where the
 /// processor has AVX-512F (the promise of [`Avx512::new_unchecked`], or in
@@ -168,6 +200,50 @@ impl Isa for Plain {
         }
         m
     }
+    #[inline(always)]
+    unsafe fn gather3(self, flat: &[f32], index: &[u32; 16]) -> [[f32; 16]; 3] {
+        let mut out = [[0.0f32; 16]; 3];
+        for l in 0..16 {
+            let j = 3 * index[l] as usize;
+            for (c, o) in out.iter_mut().enumerate() {
+                // SAFETY: 3·index[l] + 2 < flat.len() (the caller's promise).
+                o[l] = unsafe { *flat.get_unchecked(j + c) };
+            }
+        }
+        out
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Isa for Avx2 {
+    #[inline(always)]
+    fn deinterleave3(self, src: &[f32], x: &mut [f32], y: &mut [f32], z: &mut [f32]) {
+        Plain.deinterleave3(src, x, y, z)
+    }
+    #[inline(always)]
+    fn interleave3(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], out: &mut [f32; 48]) {
+        Plain.interleave3(x, y, z, out)
+    }
+    #[inline(always)]
+    fn mask_nonzero(self, a: &[f32; 16]) -> u32 {
+        Plain.mask_nonzero(a)
+    }
+    #[inline(always)]
+    fn mask_within(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], centre: [f32; 3], bound2: f32) -> u32 {
+        Plain.mask_within(x, y, z, centre, bound2)
+    }
+    #[inline(always)]
+    fn mask_below(self, x: &[f32; 16], y: &[f32; 16], z: &[f32; 16], normal: [f32; 3], offset: f32) -> u32 {
+        Plain.mask_below(x, y, z, normal, offset)
+    }
+    /// Six gathers of 8 lanes, straight into vector registers (lane-by-lane
+    /// loads into an array stall the vector loads that read it back).
+    #[inline(always)]
+    unsafe fn gather3(self, flat: &[f32], index: &[u32; 16]) -> [[f32; 16]; 3] {
+        // SAFETY: an `Avx2` exists only where the processor supports AVX2;
+        // the indices are in bounds (the caller's promise).
+        unsafe { avx2::gather3(flat, index) }
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -203,6 +279,12 @@ impl Isa for Avx512 {
         // SAFETY: as above.
         unsafe { avx512::mask_below(x, y, z, normal, offset) }
     }
+    /// Three gathers of 16 lanes.
+    #[inline(always)]
+    unsafe fn gather3(self, flat: &[f32], index: &[u32; 16]) -> [[f32; 16]; 3] {
+        // SAFETY: as above; the indices are in bounds (the caller's promise).
+        unsafe { avx512::gather3(flat, index) }
+    }
 }
 
 /// Off x86-64 an `Avx512` cannot exist: its methods are never called.
@@ -230,6 +312,60 @@ impl Isa for Avx512 {
     }
     fn mask_below(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: [f32; 3], _: f32) -> u32 {
         match self.0 {}
+    }
+    unsafe fn gather3(self, _: &[f32], _: &[u32; 16]) -> [[f32; 16]; 3] {
+        match self.0 {}
+    }
+}
+
+/// Off x86-64 an `Avx2` cannot exist either.
+#[cfg(not(target_arch = "x86_64"))]
+impl Isa for Avx2 {
+    fn deinterleave3(self, _: &[f32], _: &mut [f32], _: &mut [f32], _: &mut [f32]) {
+        match self.0 {}
+    }
+    fn interleave3(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: &mut [f32; 48]) {
+        match self.0 {}
+    }
+    fn mask_nonzero(self, _: &[f32; 16]) -> u32 {
+        match self.0 {}
+    }
+    fn mask_within(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: [f32; 3], _: f32) -> u32 {
+        match self.0 {}
+    }
+    fn mask_below(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: [f32; 3], _: f32) -> u32 {
+        match self.0 {}
+    }
+    unsafe fn gather3(self, _: &[f32], _: &[u32; 16]) -> [[f32; 16]; 3] {
+        match self.0 {}
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use std::arch::x86_64::*;
+
+    /// [`super::Isa::gather3`].
+    ///
+    /// # Safety
+    /// As the trait method's.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) unsafe fn gather3(flat: &[f32], index: &[u32; 16]) -> [[f32; 16]; 3] {
+        let mut out = [[0.0f32; 16]; 3];
+        for half in 0..2 {
+            // SAFETY: an 8-lane load from lanes 8·half.. of a 16-lane array;
+            // the gathers read flat[3·index[l] + c], in bounds by the
+            // caller's promise, and the offsets fit i32 (flat.len() ≤
+            // i32::MAX); 8-float stores into 16-float arrays at 8·half.
+            unsafe {
+                let i3 = _mm256_mullo_epi32(_mm256_loadu_si256(index.as_ptr().add(8 * half).cast()), _mm256_set1_epi32(3));
+                for (c, o) in out.iter_mut().enumerate() {
+                    _mm256_storeu_ps(o.as_mut_ptr().add(8 * half), _mm256_i32gather_ps::<4>(flat.as_ptr().add(c), i3));
+                }
+            }
+        }
+        out
     }
 }
 
@@ -332,6 +468,26 @@ mod avx512 {
         _mm512_cmp_ps_mask::<_CMP_LE_OQ>(h, _mm512_set1_ps(offset)) as u32
     }
 
+    /// [`super::Isa::gather3`].
+    ///
+    /// # Safety
+    /// As the trait method's.
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    pub(super) unsafe fn gather3(flat: &[f32], index: &[u32; 16]) -> [[f32; 16]; 3] {
+        let mut out = [[0.0f32; 16]; 3];
+        // SAFETY: a 16-lane load from a 16-lane array; the gathers read
+        // flat[3·index[l] + c], in bounds by the caller's promise, and the
+        // offsets fit i32 (flat.len() ≤ i32::MAX); 16-float stores into 16-float arrays.
+        unsafe {
+            let i3 = _mm512_mullo_epi32(_mm512_loadu_si512(index.as_ptr().cast()), _mm512_set1_epi32(3));
+            for (c, o) in out.iter_mut().enumerate() {
+                _mm512_storeu_ps(o.as_mut_ptr(), _mm512_i32gather_ps::<4>(i3, flat.as_ptr().add(c)));
+            }
+        }
+        out
+    }
+
     /// [`super::Isa::mask_nonzero`].
     #[inline]
     #[target_feature(enable = "avx512f")]
@@ -397,8 +553,38 @@ mod tests {
     #[test]
     fn masks_agree_with_the_lane_by_lane_comparisons() {
         masks_agree_with_lane_by_lane_comparisons(Plain);
+        #[cfg(target_arch = "x86_64")]
+        if let Some(w) = super::Avx2::detect() {
+            masks_agree_with_lane_by_lane_comparisons(w);
+        }
         if let Some(w) = Avx512::detect() {
             masks_agree_with_lane_by_lane_comparisons(w);
+        }
+    }
+
+    fn gathers_read_the_indexed_points(isa: impl Isa) {
+        let flat: Vec<f32> = (0..3 * 1000).map(|i| i as f32 * 0.25 - 11.0).collect();
+        for seed in [1u32, 7, 999] {
+            let index: [u32; 16] = std::array::from_fn(|l| (seed.wrapping_mul(2654435761).wrapping_add(l as u32 * 40503)) % 1000);
+            // SAFETY: every index is below 1000, flat holds 1000 points.
+            let got = unsafe { isa.gather3(&flat, &index) };
+            for l in 0..16 {
+                for c in 0..3 {
+                    assert_eq!(got[c][l].to_bits(), flat[3 * index[l] as usize + c].to_bits(), "{}: lane {l}, component {c}", std::any::type_name_of_val(&isa));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn every_copy_of_the_gather_reads_the_indexed_points() {
+        gathers_read_the_indexed_points(Plain);
+        #[cfg(target_arch = "x86_64")]
+        if let Some(w) = super::Avx2::detect() {
+            gathers_read_the_indexed_points(w);
+        }
+        if let Some(w) = Avx512::detect() {
+            gathers_read_the_indexed_points(w);
         }
     }
 

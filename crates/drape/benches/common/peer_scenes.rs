@@ -68,6 +68,19 @@ pub fn model(scene: u32, n: u32, marbles: Marbles) -> Model {
     finish(scene_builder(scene, n, marbles))
 }
 
+/// Scene 1 with its cloth given as a mesh (the grid's own triangles and
+/// vertex order, as from an OBJ file): the general per-vertex path of mesh
+/// cloths, whose springs the builder derives from the triangles.
+pub fn scene1_mesh(n: u32) -> Model {
+    let grid = model(1, n, Marbles::Off);
+    let (mut spec, mut b) = cloth_and_forces(1, n);
+    let pins = std::mem::take(&mut spec.pins);
+    let mut mesh = ClothSpec::mesh(grid.rest_positions().to_vec(), grid.triangles().to_vec());
+    (mesh.mass, mesh.stiffness, mesh.damping, mesh.pins) = (spec.mass, spec.stiffness, spec.damping, pins);
+    b = b.collider(grid.colliders()[0].clone());
+    finish((mesh, b, Marbles::Off))
+}
+
 /// Scene 1's cloth with other colliders in place of its sphere: a
 /// comma-separated list of `sphere` (the benchmark's), `moving-sphere` (it,
 /// moving at 1 µm/s), `box` (a cube of the sphere's size at its place,
@@ -111,11 +124,7 @@ fn cloth_and_forces(scene: u32, n: u32) -> (ClothSpec, ModelBuilder) {
     grid.v = Vec3::Y;
     let mut spec = ClothSpec::grid(grid);
     spec.mass = MassSpec::Total(1.0);
-    spec.stiffness = StiffnessSet {
-        structural: Stiffness::PerSpring(1000.0),
-        shear: Stiffness::PerSpring(1000.0),
-        bend: Stiffness::PerSpring(250.0),
-    };
+    spec.stiffness = StiffnessSet { structural: Stiffness::PerSpring(1000.0), shear: Stiffness::PerSpring(1000.0), bend: Stiffness::PerSpring(250.0) };
     let z = 0.05 * std::f32::consts::SQRT_2;
     spec.damping = Damping { structural: z, shear: z, bend: z };
     spec.pins = vec![PinSpec::fixed(PinSelector::Vertices(pinned(n, scene)))];

@@ -3,8 +3,9 @@
 //!
 //! Spring forces are gathered per vertex in a fixed order. Grid cloths go
 //! through the vectorised, banded [`stencil`], other meshes through the
-//! general [`gather`]; both give the same bits. The two layouts are derived
-//! from the model by [`ForceLayout`]; each integrator owns a [`Forces`] (the
+//! general [`gather`], 16 vertices at a time ([`gather_blocks`]); all give
+//! the same bits. The layouts are derived from the model by
+//! [`ForceLayout`]; each integrator owns a [`Forces`] (the
 //! layout and the evaluation's scratch). What becomes of a vertex's total
 //! force is up to a [`Sink`]: write it out ([`ForceSink`]), or advance the
 //! vertex right away (the fused symplectic Euler step brings its own).
@@ -12,6 +13,7 @@
 mod aero;
 mod banding;
 mod gather;
+mod gather_blocks;
 mod grid_stencil;
 mod layout;
 mod sink;
@@ -197,6 +199,10 @@ fn run<S: Sink>(model: &Model, at: Inputs, layout: &ForceLayout, scratch: &mut F
     let stencils = layout.stencils();
     scratch.grids.resize_with(stencils.len(), GridScratch::default);
     let ctx = Context { model, x, v, inv_mass, gather: layout.gather(), triangle_force: if aero { Some(&scratch.triangle_force) } else { None }, stretch2 };
+    let gathered = |a: &mut [S::A], b: &mut [S::B], first: usize| match layout.blocks_at(first, a.len()) {
+        Some(blocks) => blocks_range(&ctx, blocks, sink, a, b),
+        None => gather_range(&ctx, sink, a, b, first),
+    };
     // Vertices in order: each grid cloth banded, everything between gathered.
     let (mut a, mut b) = (a, b);
     let mut next = 0usize;
@@ -205,13 +211,13 @@ fn run<S: Sink>(model: &Model, at: Inputs, layout: &ForceLayout, scratch: &mut F
         let (base, n) = (st.base as usize, (st.nx * st.ny) as usize);
         let (ga, ra) = std::mem::take(&mut a).split_at_mut(base - next);
         let (gb, rb) = std::mem::take(&mut b).split_at_mut(base - next);
-        stats.add(&gather_range(&ctx, sink, ga, gb, next));
+        stats.add(&gathered(ga, gb, next));
         let (ca, ra) = ra.split_at_mut(n);
         let (cb, rb) = rb.split_at_mut(n);
         stats.add(&banded(&ctx, st, grid, sink, ca, cb));
         (a, b, next) = (ra, rb, base + n);
     }
-    stats.add(&gather_range(&ctx, sink, a, b, next));
+    stats.add(&gathered(a, b, next));
     stats
 }
 
@@ -263,6 +269,55 @@ fn gather_chunk_body<I: crate::simd::Isa, S: Sink>(_: I, ctx: &Context, sink: &S
         let f = ctx.total(i, spring);
         sink.one(ca, cb, acc, first, i, f, ctx.x[i], ctx.v[i]);
     }
+}
+
+crate::simd::multiversion! {
+    /// The blocks `blocks` of `gb`, whose outputs are `out` (two slices from global vertex `out.2`).
+    fn blocks_chunk<S: Sink>(ctx: &Context, gb: &gather_blocks::GatherBlocks, blocks: Range<usize>, sink: &S, out: (&mut [S::A], &mut [S::B], usize), acc: &mut Tally) => blocks_chunk_body
+}
+
+#[inline(always)]
+fn blocks_chunk_body<I: crate::simd::Isa, S: Sink>(isa: I, ctx: &Context, gb: &gather_blocks::GatherBlocks, blocks: Range<usize>, sink: &S, out: (&mut [S::A], &mut [S::B], usize), acc: &mut Tally) {
+    let (ca, cb, start) = out;
+    let model = ctx.model;
+    for b in blocks {
+        let (g0, valid) = gb.lanes(b);
+        // The block's own state and masses as lanes; padding lanes stay zero (no force, no motion).
+        let (mut xi, mut vi) = ([[0.0f32; LANES]; 3], [[0.0f32; LANES]; 3]);
+        let (mut m, mut w) = ([0.0f32; LANES], [0.0f32; LANES]);
+        let [x0, x1, x2] = &mut xi;
+        isa.deinterleave3(bytemuck::cast_slice(&ctx.x[g0..g0 + valid]), &mut x0[..valid], &mut x1[..valid], &mut x2[..valid]);
+        let [v0, v1, v2] = &mut vi;
+        isa.deinterleave3(bytemuck::cast_slice(&ctx.v[g0..g0 + valid]), &mut v0[..valid], &mut v1[..valid], &mut v2[..valid]);
+        m[..valid].copy_from_slice(&model.mass[g0..g0 + valid]);
+        w[..valid].copy_from_slice(&ctx.inv_mass[g0..g0 + valid]);
+        let (x, v) = ([&xi[0], &xi[1], &xi[2]], [&vi[0], &vi[1], &vi[2]]);
+        let (spring, longest2) = gb.forces(isa, ctx.x, ctx.v, b, x, v);
+        if let Some(s2) = ctx.stretch2 {
+            acc.overstretched |= longest2[..valid].iter().any(|&r2| r2 > s2);
+        }
+        let f = ctx.total_lanes(g0, 0..valid, &spring, v, &m);
+        sink.lanes(isa, ca, cb, acc, start, g0, 0..valid, &f, x, v, &w);
+    }
+}
+
+/// The gather in blocks for the vertices of `gb`, whose outputs are `a`, `b`.
+fn blocks_range<S: Sink>(ctx: &Context, gb: &gather_blocks::GatherBlocks, sink: &S, a: &mut [S::A], b: &mut [S::B]) -> Tally {
+    // As `gather_range`, in chunks of whole blocks.
+    const MAX_CHUNKS: usize = 64;
+    let chunk = a.len().div_ceil(MAX_CHUNKS).max(CHUNK).next_multiple_of(LANES);
+    let mut parts = [Tally::default(); MAX_CHUNKS];
+    let chunks = a.len().div_ceil(chunk);
+    let first = gb.first;
+    parallel::for_each_chunk2_with(a, b, chunk, &mut parts[..chunks], |k, ca, cb, acc| {
+        let blocks = k * chunk / LANES..(k * chunk + ca.len()).div_ceil(LANES);
+        blocks_chunk(ctx, gb, blocks, sink, (ca, cb, first + k * chunk), acc)
+    });
+    let mut stats = Tally::default();
+    for p in &parts[..chunks] {
+        stats.add(p);
+    }
+    stats
 }
 
 /// The general gather for the vertices whose outputs are `a`, `b`, from global vertex `start`.

@@ -12,8 +12,7 @@ use crate::state::State;
 use glam::Vec3;
 use sink::AdvanceSink;
 
-pub(super) const REGISTRATION: Registration =
-    Registration { name: "symplectic-euler", aliases: &["semi-implicit-euler"], implicit: false, build: |m, _| Box::new(SymplecticEuler::new(m)) };
+pub(super) const REGISTRATION: Registration = Registration { name: "symplectic-euler", aliases: &["semi-implicit-euler"], implicit: false, build: |m, _| Box::new(SymplecticEuler::new(m)) };
 
 #[derive(Debug, Clone)]
 struct SymplecticEuler {
@@ -112,6 +111,39 @@ mod tests {
                     assert_eq!(got, one_band, "cut {starts:?} (trial {trial}): the fused step differs from one band's");
                 }
             });
+        }
+    }
+
+    /// The fused step over a mesh cloth in blocks (the spring gathers, the
+    /// block sphere response) gives the bits of the gather vertex by vertex
+    /// followed by the per-vertex response, on 1 and 2 threads.
+    #[test]
+    fn mesh_cloth_blocks_give_the_bits_of_the_vertex_by_vertex_step() {
+        use crate::collide::{Collider, ContactQuery, Pose, Response, Shape};
+        use crate::forces::{ForceLayout, Forces, Inputs};
+        use crate::*;
+        let grid = ModelBuilder::new().cloth(ClothSpec::grid(GridSpec::new(1.0, 0.9, 37, 23))).build().unwrap();
+        let mesh = ClothSpec::mesh(grid.rest_positions.clone(), grid.triangles.clone()).with_pins(vec![PinSpec::fixed(PinSelector::Vertices(vec![0, 36]))]);
+        let ball = Collider::fixed("ball", Shape::Sphere { radius: 0.3 }, Pose::at(Vec3::new(0.1, -0.2, 0.0)), Response::Friction(0.4), "collider[0]").unwrap();
+        let floor = Collider::fixed("floor", Shape::Plane, Pose::at(Vec3::new(0.0, -0.15, 0.0)), Response::Slide, "collider[1]").unwrap();
+        let model = ModelBuilder::new().cloth(mesh).collider(ball).collider(floor).build().unwrap();
+        let n = model.vertex_count();
+        let x: Vec<Vec3> = model.rest_positions.iter().enumerate().map(|(i, p)| *p + Vec3::new(0.0, -0.001 * (i % 7) as f32, 0.0)).collect();
+        let v: Vec<Vec3> = (0..n).map(|i| Vec3::new((i % 5) as f32 - 2.0, -200.0, 0.0)).collect();
+        let at = Inputs { x: &x, v: &v, inv_mass: &model.inv_mass, stretch2: Some(100.0) };
+        let dt = 1e-3;
+        let contacts = ContactQuery::new(&model, &Control::NONE, 0.0, dt as f64, 4);
+        let sink = AdvanceSink { dt, inv_mass: &model.inv_mass, contacts: contacts.as_ref() };
+        let fused = |layout: ForceLayout| {
+            let (mut xo, mut vo) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
+            let tally = Forces::with_layout(layout).run(&model, at, &sink, &mut xo, &mut vo);
+            (xo, vo, tally)
+        };
+        let want = fused(ForceLayout::gather_only(&model));
+        assert!(want.2.contacts.contacts > 100, "the step should hit the ball and the floor: {:?}", want.2.contacts);
+        for threads in [1, 2] {
+            let got = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap().install(|| fused(ForceLayout::new(&model)));
+            assert_eq!(got, want, "{threads} threads");
         }
     }
 }
