@@ -296,50 +296,36 @@ impl Avx512 {
     }
 }
 
+/// Off x86-64 an `Avx512` or an `Avx2` cannot exist: their methods are never called.
 #[cfg(not(target_arch = "x86_64"))]
-impl Isa for Avx512 {
-    fn deinterleave3(self, _: &[f32], _: &mut [f32], _: &mut [f32], _: &mut [f32]) {
-        match self.0 {}
-    }
-    fn interleave3(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: &mut [f32; 48]) {
-        match self.0 {}
-    }
-    fn mask_nonzero(self, _: &[f32; 16]) -> u32 {
-        match self.0 {}
-    }
-    fn mask_within(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: [f32; 3], _: f32) -> u32 {
-        match self.0 {}
-    }
-    fn mask_below(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: [f32; 3], _: f32) -> u32 {
-        match self.0 {}
-    }
-    unsafe fn gather3(self, _: &[f32], _: &[u32; 16]) -> [[f32; 16]; 3] {
-        match self.0 {}
-    }
+macro_rules! uninhabited_isa {
+    ($t:ty) => {
+        impl Isa for $t {
+            fn deinterleave3(self, _: &[f32], _: &mut [f32], _: &mut [f32], _: &mut [f32]) {
+                match self.0 {}
+            }
+            fn interleave3(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: &mut [f32; 48]) {
+                match self.0 {}
+            }
+            fn mask_nonzero(self, _: &[f32; 16]) -> u32 {
+                match self.0 {}
+            }
+            fn mask_within(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: [f32; 3], _: f32) -> u32 {
+                match self.0 {}
+            }
+            fn mask_below(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: [f32; 3], _: f32) -> u32 {
+                match self.0 {}
+            }
+            unsafe fn gather3(self, _: &[f32], _: &[u32; 16]) -> [[f32; 16]; 3] {
+                match self.0 {}
+            }
+        }
+    };
 }
-
-/// Off x86-64 an `Avx2` cannot exist either.
 #[cfg(not(target_arch = "x86_64"))]
-impl Isa for Avx2 {
-    fn deinterleave3(self, _: &[f32], _: &mut [f32], _: &mut [f32], _: &mut [f32]) {
-        match self.0 {}
-    }
-    fn interleave3(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: &mut [f32; 48]) {
-        match self.0 {}
-    }
-    fn mask_nonzero(self, _: &[f32; 16]) -> u32 {
-        match self.0 {}
-    }
-    fn mask_within(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: [f32; 3], _: f32) -> u32 {
-        match self.0 {}
-    }
-    fn mask_below(self, _: &[f32; 16], _: &[f32; 16], _: &[f32; 16], _: [f32; 3], _: f32) -> u32 {
-        match self.0 {}
-    }
-    unsafe fn gather3(self, _: &[f32], _: &[u32; 16]) -> [[f32; 16]; 3] {
-        match self.0 {}
-    }
-}
+uninhabited_isa!(Avx512);
+#[cfg(not(target_arch = "x86_64"))]
+uninhabited_isa!(Avx2);
 
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
