@@ -108,8 +108,9 @@ pub(crate) trait Isa: Copy {
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Plain;
 
-/// [`Plain`]'s steps, compiled with AVX2 and FMA, and AVX2's gather
-/// instruction for [`Isa::gather3`]. A value exists only where the processor
+/// [`Plain`]'s steps (inlined into the AVX2 copy of each kernel, except the
+/// lane masks, which stay out of line), and AVX2's gather instruction for
+/// [`Isa::gather3`]. A value exists only where the processor
 /// has AVX2 and FMA (the promise of [`Avx2::new_unchecked`]); off x86-64
 /// the type has no values at all.
 #[derive(Clone, Copy, Debug)]

@@ -217,10 +217,10 @@ fn a_turning_sphere_with_stick_carries_the_cloth_around_its_axis() {
 #[test]
 fn same_input_gives_the_same_bits() {
     let run = || {
-        let m = model(pinned_at_two_corners(square(1.0, 13, Vec3::new(0.0, 0.35, 0.0))), vec![
-            collider(Shape::Sphere { radius: 0.3 }, Pose::IDENTITY, Response::Friction(0.3)),
-            collider(Shape::Plane, Pose::at(Vec3::new(0.0, -0.2, 0.0)), Response::Stick),
-        ]);
+        let m = model(
+            pinned_at_two_corners(square(1.0, 13, Vec3::new(0.0, 0.35, 0.0))),
+            vec![collider(Shape::Sphere { radius: 0.3 }, Pose::IDENTITY, Response::Friction(0.3)), collider(Shape::Plane, Pose::at(Vec3::new(0.0, -0.2, 0.0)), Response::Stick)],
+        );
         let mut state = State::new(&m);
         let mut solver = Solver::new(&m, SolverSettings::default());
         let mut reports = Vec::new();
@@ -301,7 +301,7 @@ fn many_colliders_act_as_the_one_that_touches() {
 /// With a few colliders (the per-step frames on the stack), the block path
 /// takes the lanes near the unmoving sphere and no other collider, the
 /// per-vertex path the rest. The oracle is the per-vertex path alone, which
-/// more than 16 colliders force: a ball resting on a floor, a tilted plane
+/// more than 16 colliders force: a ball sunk into a floor, a tilted plane
 /// and a box the cloth also reaches, and far colliders, give the same bits
 /// both ways; and a floor and a box the cloth never reaches change nothing.
 #[test]
@@ -322,12 +322,48 @@ fn a_sphere_among_other_colliders_gives_the_bits_of_the_per_vertex_path() {
     let (plain, c_plain) = run(touching().into_iter().chain((0..14).map(far)).collect());
     assert!(c_mixed > 20 && c_mixed == c_plain, "{c_mixed} and {c_plain} contacts");
     assert!(mixed.positions.iter().any(|p| p.y < -0.29), "the cloth never reached the floor: the test would not mix the paths");
-    assert_eq!(mixed.positions, plain.positions);
-    assert_eq!(mixed.velocities, plain.velocities);
+    let bits = |s: &State| s.positions.iter().chain(&s.velocities).flat_map(|v| v.to_array().map(f32::to_bits)).collect::<Vec<_>>();
+    assert_eq!(bits(&mixed), bits(&plain));
 
     let (alone, c_alone) = run(vec![ball()]);
     let (untouched, c_untouched) = run(vec![floor(-5.0), block(30.0), ball()]);
     assert!(c_alone > 20 && c_alone == c_untouched, "{c_alone} and {c_untouched} contacts");
-    assert_eq!(alone.positions, untouched.positions);
-    assert_eq!(alone.velocities, untouched.velocities);
+    assert_eq!(bits(&alone), bits(&untouched));
+}
+
+/// A vertex that ends just inside one fixed sphere, in the crease where a
+/// second one overlaps it: moved out onto the first, it lands inside the
+/// second. The block path must see that and leave the vertex to the
+/// per-vertex path, which tests every collider after each move: the same
+/// bits and the same "still inside" count as the per-vertex path alone.
+#[test]
+fn a_vertex_pushed_out_of_one_sphere_into_another_is_seen() {
+    let (r, other) = (0.3f32, Vec3::new(0.59, 0.0, 0.0));
+    // A direction where a point just inside the first sphere is outside the
+    // second but its projection onto the first lies inside the second.
+    let (u, depth) = (0..2000)
+        .map(|k| 0.25 - k as f32 * 1e-4)
+        .map(|phi| Vec3::new(phi.cos(), phi.sin(), 0.0))
+        .find_map(|u| [0.0005f32, 0.001, 0.002, 0.004].into_iter().find(|&d| (u * (r - d) - other).length() > r + 1e-4 && (u * r - other).length() < r - 1e-4).map(|d| (u, d)))
+        .expect("the spheres make a crease");
+    let dt = 1.0 / 2000.0;
+    let start = u * (r + 0.002);
+    let velocity = (u * (r - depth) - start) / dt - Vec3::new(0.0, -9.81, 0.0) * dt;
+    let far = |k: usize| collider(Shape::Sphere { radius: 0.1 }, Pose::at(Vec3::new(10.0 + k as f32, 5.0, 0.0)), Response::Slide);
+    for response in [Response::Slide, Response::Friction(0.3)] {
+        let step = |colliders: Vec<drape::collide::Collider>| {
+            let cloth = ClothSpec::mesh(vec![start, start + Vec3::Y, start + Vec3::new(0.5, 1.0, 0.0)], vec![[0, 1, 2]]);
+            let forces = ForceParams { drag: 0.0, ..ForceParams::default() };
+            let m = colliders.into_iter().fold(ModelBuilder::new().cloth(cloth).forces(forces), |b, c| b.collider(c)).build().unwrap();
+            let mut state = State::new(&m);
+            state.velocities.iter_mut().for_each(|v| *v = velocity);
+            let report = Solver::new(&m, SolverSettings::default()).step(&m, &mut state, &Control::NONE, dt).unwrap();
+            (state.positions[0].to_array().map(f32::to_bits), state.velocities[0].to_array().map(f32::to_bits), report.contacts)
+        };
+        let pair = || vec![collider(Shape::Sphere { radius: r }, Pose::IDENTITY, response), collider(Shape::Sphere { radius: r }, Pose::at(other), response)];
+        let block = step(pair());
+        let plain = step(pair().into_iter().chain((0..15).map(far)).collect());
+        assert!(plain.2.contacts > 0, "{response:?}: the vertex should land in a sphere");
+        assert_eq!(block, plain, "{response:?}");
+    }
 }

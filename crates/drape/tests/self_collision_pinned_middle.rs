@@ -193,8 +193,8 @@ fn the_full_revert_after_the_pass_cap_leaves_no_overlap_in_a_folding_cloth() {
 /// With the default `zero` response the built-in `pinned-middle` cloth (32²,
 /// 1/2400 s) keeps settling after its first contact: it keeps changing shape
 /// rather than freezing, its kinetic energy does not grow back (as it did
-/// when a vertex held back step after step kept the speed it never used, up
-/// to 8 J from 0.3 J) but decays, and it never crosses itself on the way.
+/// when a vertex held back step after step kept the speed it never used)
+/// but decays, and it never crosses itself on the way.
 #[test]
 fn the_cloth_keeps_settling_after_it_first_touches_itself() {
     let (n, dt) = (32u32, 1.0f32 / 2400.0);

@@ -3,12 +3,12 @@
 //! (grown by its thickness) is moved out by the collider's [`Response`], and
 //! its velocity made to agree.
 
+use super::ContactStats;
 use super::collider::Collider;
 use super::frame::Frame;
 use super::response::Response;
 use super::shape::{Projection, Shape};
 use super::sphere_block::SphereBlock;
-use super::ContactStats;
 use crate::control::Control;
 use crate::model::Model;
 use crate::state::State;
@@ -141,13 +141,31 @@ impl<'m> ContactQuery<'m> {
     /// velocities `x`, `v` (start-of-step `s`) all at once where the scene
     /// allows it (lanes near an unmoving sphere and no other collider, not
     /// in `others`); returns the lanes left for [`Self::resolve`], one by
-    /// one: all of `todo` otherwise.
+    /// one: all of `todo` otherwise. Should the sphere move a lane near
+    /// another collider (into a crease between the two), the whole block is
+    /// put back and handed on: the per-vertex path tests every collider
+    /// again after each move.
     #[inline(always)]
-    pub fn resolve_block(&self, todo: u32, others: u32, s: [&[f32; LANES]; 3], x: &mut [[f32; LANES]; 3], v: &mut [[f32; LANES]; 3], stats: &mut ContactStats) -> u32 {
-        match &self.sphere {
-            Some((_, sphere)) if todo & !others != 0 => sphere.resolve(todo & !others, self.passes, s, x, v, stats) | (todo & others),
-            _ => todo,
+    #[allow(clippy::too_many_arguments)]
+    pub fn resolve_block(&self, isa: impl crate::simd::Isa, todo: u32, others: u32, s: [&[f32; LANES]; 3], x: &mut [[f32; LANES]; 3], v: &mut [[f32; LANES]; 3], stats: &mut ContactStats) -> u32 {
+        let Some((_, sphere)) = &self.sphere else { return todo };
+        let block = todo & !others;
+        if block == 0 {
+            return todo;
         }
+        if self.len == 1 {
+            return sphere.resolve(block, self.passes, s, x, v, stats);
+        }
+        let (x0, v0) = (*x, *v);
+        let mut part = ContactStats::default();
+        let back = sphere.resolve(block, self.passes, s, x, v, &mut part);
+        let (_, near_others) = self.candidates(isa, [&x[0], &x[1], &x[2]]);
+        if near_others & block & !back != 0 {
+            (*x, *v) = (x0, v0);
+            return todo;
+        }
+        stats.add(&part);
+        back | (todo & others)
     }
 
     /// The block path's sphere, if the scene has one.

@@ -239,7 +239,7 @@ mod tests {
                 let (s, x0, v0) = block(centre, r);
                 let (mut x, mut v) = (x0, v0);
                 let mut stats = ContactStats::default();
-                let back = contacts.resolve_block(u32::MAX >> 16, 0, [&s[0], &s[1], &s[2]], &mut x, &mut v, &mut stats);
+                let back = contacts.resolve_block(crate::simd::Plain, u32::MAX >> 16, 0, [&s[0], &s[1], &s[2]], &mut x, &mut v, &mut stats);
                 assert!(back & (1 << 7) != 0 && back & (1 << 13) != 0, "{response:?}: the centre and NaN lanes go back, {back:b}");
                 let mut want = ContactStats::default();
                 for l in 0..LANES {

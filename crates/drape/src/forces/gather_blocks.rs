@@ -7,7 +7,8 @@
 //! vertex itself as the other end), and adding +0 changes no sum that starts
 //! at +0. Each lane adds its springs in its row's order, so the forces are
 //! the gather's bit for bit, while the spring law runs across the lanes in
-//! vector registers.
+//! vector registers. Lanes past the end of the range (in a part-filled last
+//! block) read vertex `first` and are thrown away.
 
 use super::gather::SpringGather;
 use super::stencil::{LANES, Lane};
@@ -81,15 +82,14 @@ impl GatherBlocks {
     /// When `x` or `v` has fewer points than the model these blocks were built for.
     #[inline(always)]
     pub fn forces(&self, isa: impl Isa, x: &[Vec3], v: &[Vec3], b: usize, xi: [&Lane; 3], vi: [&Lane; 3]) -> ([Lane; 3], Lane) {
-        assert!(x.len() >= self.points && v.len() >= self.points, "positions and velocities of every vertex");
-        let (x, v): (&[f32], &[f32]) = (bytemuck::cast_slice(x), bytemuck::cast_slice(v));
+        let (x, v): (&[f32], &[f32]) = (bytemuck::cast_slice(&x[..self.points]), bytemuck::cast_slice(&v[..self.points]));
         let mut acc = [[0.0f32; LANES]; 3];
         let mut longest2 = [0.0f32; LANES];
         for s in self.slots[b] as usize..self.slots[b + 1] as usize {
             let (other, rest, k, c) = (&self.other[s], &self.rest[s], &self.stiffness[s], &self.damping[s]);
             // SAFETY: every `other` is below `points` (built so), and x and v
-            // hold at least that many points (asserted above), at most
-            // i32::MAX floats (checked when built).
+            // hold exactly that many points, 3·points ≤ i32::MAX floats
+            // (checked when built).
             let (xj, vj) = unsafe { (isa.gather3(x, other), isa.gather3(v, other)) };
             // Lanes outermost, so the compiler vectorises across them.
             for l in 0..LANES {

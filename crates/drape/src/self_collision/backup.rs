@@ -57,24 +57,34 @@ pub(crate) fn first_contact(d0: Vec3, d1: Vec3, target: f32) -> f32 {
 /// ([`common_displacement`]) keeps their common motion (a folded cloth in
 /// free fall keeps falling), and one translation for all free vertices keeps
 /// the distances between their starts, so those targets overlap no more than
-/// the start did (up to rounding; a free target inside a pinned vertex's
-/// marble makes a stuck pair).
+/// the start did (up to rounding; a free target inside the marble of a
+/// pinned vertex that moved otherwise than the frame makes a stuck pair).
 pub(crate) fn set_targets(inv_mass: &[f32], start: &[Vec3], positions: &[Vec3], shift: Vec3, ws: &mut Workspace) {
     ws.base.clear();
     ws.base.extend(start.iter().zip(positions).zip(inv_mass).map(|((&s, &p), &w)| if w == 0.0 { p } else { s + shift }));
 }
 
-/// The mass-weighted mean displacement of the free vertices of `ws.pairs`
-/// (each once, summed in f64 in pair order); zero when none is free.
+/// The displacement of the frame the back-up works in: the mass-weighted
+/// mean displacement of the vertices of `ws.pairs` (each once, summed in
+/// f64 in pair order), a pinned one counting as infinitely heavy, so that
+/// where pinned vertices collide the frame moves with them (it stands still
+/// with fixed pins); zero when no vertex is there.
 pub(crate) fn common_displacement(inv_mass: &[f32], start: &[Vec3], positions: &[Vec3], ws: &mut Workspace) -> Vec3 {
-    let (mut sum, mut mass) = (glam::DVec3::ZERO, 0.0f64);
+    let (mut free, mut mass, mut pinned, mut pins) = (glam::DVec3::ZERO, 0.0f64, glam::DVec3::ZERO, 0u32);
     for &(i, j) in &ws.pairs {
         for v in [i as usize, j as usize] {
-            if inv_mass[v] > 0.0 && !ws.flag[v] {
-                ws.flag[v] = true;
+            if ws.flag[v] {
+                continue;
+            }
+            ws.flag[v] = true;
+            let d = (positions[v] - start[v]).as_dvec3();
+            if inv_mass[v] > 0.0 {
                 let m = 1.0 / inv_mass[v] as f64;
-                sum += (positions[v] - start[v]).as_dvec3() * m;
+                free += d * m;
                 mass += m;
+            } else {
+                pinned += d;
+                pins += 1;
             }
         }
     }
@@ -82,7 +92,13 @@ pub(crate) fn common_displacement(inv_mass: &[f32], start: &[Vec3], positions: &
         ws.flag[i as usize] = false;
         ws.flag[j as usize] = false;
     }
-    let shift = if mass > 0.0 { (sum / mass).as_vec3() } else { Vec3::ZERO };
+    let shift = if pins > 0 {
+        (pinned / pins as f64).as_vec3()
+    } else if mass > 0.0 {
+        (free / mass).as_vec3()
+    } else {
+        Vec3::ZERO
+    };
     if shift.is_finite() { shift } else { Vec3::ZERO }
 }
 

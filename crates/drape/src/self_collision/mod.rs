@@ -122,7 +122,7 @@ pub struct Workspace {
     pub(crate) finder: Finder,
     /// Overlapping pairs being resolved.
     pub(crate) pairs: Vec<(u32, u32)>,
-    /// Every pair that collided in this step (for the bounce response).
+    /// Every pair that collided in this step (for the velocity response).
     pub(crate) contacts: Vec<(u32, u32)>,
     /// Pairs that overlap between their back-up targets.
     pub(crate) stuck: Vec<(u32, u32)>,
@@ -136,7 +136,8 @@ pub struct Workspace {
     /// Per vertex: moved in this step.
     pub(crate) moved: Vec<bool>,
     pub(crate) moved_list: Vec<u32>,
-    /// Per vertex: in `active` (separation sweeps).
+    /// Per vertex: in `active` (separation sweeps), or counted once (the
+    /// frame's displacement); all false between uses.
     pub(crate) flag: Vec<bool>,
     /// Vertices moved in the last pass or sweep.
     pub(crate) active: Vec<u32>,

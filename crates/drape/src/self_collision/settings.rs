@@ -120,7 +120,7 @@ impl Default for MarbleResponse {
     }
 }
 
-/// What happens to the velocities of the vertices the response moved.
+/// What happens to the velocities of the colliding pairs.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum VelocityResponse {
     /// The default, the notes' simplest choice: backed-up vertices stop

@@ -1,4 +1,4 @@
-//! Velocities of the vertices the marble response moved.
+//! Velocities of the pairs that collided in the marble response.
 
 use super::Workspace;
 use super::settings::VelocityResponse;

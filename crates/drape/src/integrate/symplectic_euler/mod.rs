@@ -137,10 +137,10 @@ mod tests {
         let fused = |layout: ForceLayout| {
             let (mut xo, mut vo) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
             let tally = Forces::with_layout(layout).run(&model, at, &sink, &mut xo, &mut vo);
-            (xo, vo, tally)
+            (xo.iter().chain(&vo).flat_map(|p| p.to_array().map(f32::to_bits)).collect::<Vec<_>>(), tally)
         };
         let want = fused(ForceLayout::gather_only(&model));
-        assert!(want.2.contacts.contacts > 100, "the step should hit the ball and the floor: {:?}", want.2.contacts);
+        assert!(want.1.contacts.contacts > 100, "the step should hit the ball and the floor: {:?}", want.1.contacts);
         for threads in [1, 2] {
             let got = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap().install(|| fused(ForceLayout::new(&model)));
             assert_eq!(got, want, "{threads} threads");
