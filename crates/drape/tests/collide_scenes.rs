@@ -367,3 +367,24 @@ fn a_vertex_pushed_out_of_one_sphere_into_another_is_seen() {
         assert_eq!(block, plain, "{response:?}");
     }
 }
+
+/// A cloth dropped onto a floor, with each response: the block path (the
+/// floor alone) gives the bits of the per-vertex path (the floor among 16
+/// far colliders), and the cloth lies on the floor, not in it.
+#[test]
+fn a_cloth_on_a_floor_gives_the_bits_of_the_per_vertex_path() {
+    let far = |k: usize| collider(Shape::Sphere { radius: 0.1 }, Pose::at(Vec3::new(10.0 + k as f32, 5.0, 0.0)), Response::Slide);
+    for response in [Response::Slide, Response::Friction(0.5), Response::Stick] {
+        let floor = || collider(Shape::Plane, Pose::at(Vec3::new(0.0, -0.1, 0.0)), response);
+        let run = |colliders: Vec<drape::collide::Collider>| {
+            let m = model(square(1.0, 21, Vec3::ZERO), colliders);
+            let mut state = State::new(&m);
+            let contacts = run_checked(&m, &mut state, DT, 1200, DEPTH);
+            (state.positions.iter().chain(&state.velocities).flat_map(|v| v.to_array().map(f32::to_bits)).collect::<Vec<_>>(), contacts)
+        };
+        let (block, c_block) = run(vec![floor()]);
+        let (plain, c_plain) = run(std::iter::once(floor()).chain((0..16).map(far)).collect());
+        assert!(c_block > 300 && c_block == c_plain, "{response:?}: {c_block} and {c_plain} contacts");
+        assert!(block == plain, "{response:?}: the block path differs from the per-vertex path");
+    }
+}

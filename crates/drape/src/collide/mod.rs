@@ -22,7 +22,7 @@ mod respond;
 mod response;
 mod shape;
 mod sphere;
-mod sphere_block;
+mod block_response;
 
 pub use collider::Collider;
 pub use mesh::MeshShape;

@@ -4,11 +4,11 @@
 //! its velocity made to agree.
 
 use super::ContactStats;
+use super::block_response::{BlockCollider, BlockShape};
 use super::collider::Collider;
 use super::frame::Frame;
 use super::response::Response;
 use super::shape::{Projection, Shape};
-use super::sphere_block::SphereBlock;
 use crate::control::Control;
 use crate::model::Model;
 use crate::state::State;
@@ -41,10 +41,29 @@ pub(crate) struct ContactQuery<'m> {
     /// a candidate.
     bounds: [Bound; STACK_FRAMES],
     passes: u32,
-    /// The first collider that is a sphere neither moving nor turning, and
-    /// its place in `bounds`: blocks of vertices near it and no other
-    /// collider are resolved all at once.
-    sphere: Option<(usize, SphereBlock)>,
+    /// Per collider in `bounds`: the block path's form of it, when it is a
+    /// sphere or a floor that neither moves nor turns. The lanes of a block
+    /// of vertices near one of these and no other collider are resolved all
+    /// at once.
+    blocks: [Option<BlockCollider>; STACK_FRAMES],
+}
+
+/// Which lanes of a block of end-of-step positions may touch which collider
+/// (see [`ContactQuery::candidates`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Near {
+    /// Bit l set when lane l may be in contact with some collider.
+    pub any: u32,
+    /// The same per collider, for the first STACK_FRAMES.
+    each: [u32; STACK_FRAMES],
+}
+
+impl Near {
+    /// The lanes near some collider other than collider `k`.
+    #[inline(always)]
+    fn others_than(&self, k: usize) -> u32 {
+        self.each.iter().enumerate().fold(0, |m, (j, &e)| if j == k { m } else { m | e })
+    }
 }
 
 /// A world-space region at t1 that holds every end-of-step position a
@@ -76,7 +95,7 @@ impl<'m> ContactQuery<'m> {
             let response = control.response.and_then(|r| r.validated("response").ok()).unwrap_or(c.response());
             ctl.enabled.then_some(Active { collider: c, frame, response })
         });
-        let mut q = ContactQuery { stack: [None; STACK_FRAMES], heap: Vec::new(), len: 0, bounds: [Bound::Ball(Vec3::ZERO, 0.0); STACK_FRAMES], passes: passes.max(1), sphere: None };
+        let mut q = ContactQuery { stack: [None; STACK_FRAMES], heap: Vec::new(), len: 0, bounds: [Bound::Ball(Vec3::ZERO, 0.0); STACK_FRAMES], passes: passes.max(1), blocks: [None; STACK_FRAMES] };
         for a in active {
             if q.len < STACK_FRAMES {
                 q.stack[q.len] = Some(a);
@@ -100,11 +119,13 @@ impl<'m> ContactQuery<'m> {
                     Bound::Below(n, n.dot(f.world(Vec3::ZERO)) + c.thickness() + PLANE_MARGIN)
                 }
             };
-            if q.sphere.is_none()
-                && let Shape::Sphere { radius } = c.shape()
-                && let Some(centre) = f.fixed_translation()
-            {
-                q.sphere = Some((k, SphereBlock { centre: centre.to_array(), radius: *radius, thickness: c.thickness(), response: a.response }));
+            let shape = match c.shape() {
+                Shape::Sphere { radius } => Some(BlockShape::Sphere(*radius)),
+                Shape::Plane => Some(BlockShape::Floor),
+                _ => None,
+            };
+            if let (Some(shape), Some(origin)) = (shape, f.fixed_translation()) {
+                q.blocks[k] = Some(BlockCollider { origin: origin.to_array(), shape, thickness: c.thickness(), response: a.response });
             }
         }
         Some(q)
@@ -114,64 +135,66 @@ impl<'m> ContactQuery<'m> {
         &self.stack[..self.len.min(STACK_FRAMES)]
     }
 
-    /// For the block of end-of-step positions `x`: bit l of the first mask
-    /// set when lane l may be in contact with some collider, of the second
-    /// when with some collider other than the block path's sphere.
+    /// Which lanes of the block of end-of-step positions `x` may be in
+    /// contact with which collider (inside its bound).
     #[inline(always)]
-    pub fn candidates(&self, isa: impl crate::simd::Isa, x: [&[f32; LANES]; 3]) -> (u32, u32) {
+    pub fn candidates(&self, isa: impl crate::simd::Isa, x: [&[f32; LANES]; 3]) -> Near {
         if self.len > STACK_FRAMES {
-            return (u32::MAX, u32::MAX);
+            return Near { any: u32::MAX, each: [u32::MAX; STACK_FRAMES] };
         }
-        let (mut near, mut others) = (0u32, 0u32);
-        let block = self.sphere.map(|(k, _)| k);
+        let mut near = Near { any: 0, each: [0; STACK_FRAMES] };
         for (k, b) in self.bounds[..self.len].iter().enumerate() {
             let mask = match *b {
                 Bound::Ball(c, reach2) => isa.mask_within(x[0], x[1], x[2], c.to_array(), reach2),
                 Bound::Below(n, offset) => isa.mask_below(x[0], x[1], x[2], n.to_array(), offset),
             };
-            near |= mask;
-            if block != Some(k) {
-                others |= mask;
-            }
+            near.any |= mask;
+            near.each[k] = mask;
         }
-        (near, others)
+        near
     }
 
     /// Resolves the lanes `todo` of a block of end-of-step positions and
     /// velocities `x`, `v` (start-of-step `s`) all at once where the scene
-    /// allows it (lanes near an unmoving sphere and no other collider, not
-    /// in `others`); returns the lanes left for [`Self::resolve`], one by
-    /// one: all of `todo` otherwise. Should the sphere move a lane near
-    /// another collider (into a crease between the two), the whole block is
-    /// put back and handed on: the per-vertex path tests every collider
+    /// allows it: the lanes near one of the block path's colliders and no
+    /// other (`near`, from [`Self::candidates`]). Returns the lanes left for
+    /// [`Self::resolve`], one by one. Should a collider move a lane near
+    /// another (into a crease between the two), that collider's lanes are
+    /// put back and left to the per-vertex path, which tests every collider
     /// again after each move.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    pub fn resolve_block(&self, isa: impl crate::simd::Isa, todo: u32, others: u32, s: [&[f32; LANES]; 3], x: &mut [[f32; LANES]; 3], v: &mut [[f32; LANES]; 3], stats: &mut ContactStats) -> u32 {
-        let Some((_, sphere)) = &self.sphere else { return todo };
-        let block = todo & !others;
-        if block == 0 {
+    pub fn resolve_block(&self, isa: impl crate::simd::Isa, todo: u32, near: &Near, s: [&[f32; LANES]; 3], x: &mut [[f32; LANES]; 3], v: &mut [[f32; LANES]; 3], stats: &mut ContactStats) -> u32 {
+        if self.len > STACK_FRAMES {
             return todo;
         }
-        if self.len == 1 {
-            return sphere.resolve(block, self.passes, s, x, v, stats);
+        let mut left = todo;
+        for (k, block) in self.blocks[..self.len].iter().enumerate() {
+            let Some(block) = block else { continue };
+            let lanes = left & near.each[k] & !near.others_than(k);
+            if lanes == 0 {
+                continue;
+            }
+            if self.len == 1 {
+                return (left & !lanes) | block.resolve(lanes, self.passes, s, x, v, stats);
+            }
+            let (x0, v0) = (*x, *v);
+            let mut part = ContactStats::default();
+            let back = block.resolve(lanes, self.passes, s, x, v, &mut part);
+            if self.candidates(isa, [&x[0], &x[1], &x[2]]).others_than(k) & lanes & !back != 0 {
+                (*x, *v) = (x0, v0);
+                continue;
+            }
+            stats.add(&part);
+            left = (left & !lanes) | back;
         }
-        let (x0, v0) = (*x, *v);
-        let mut part = ContactStats::default();
-        let back = sphere.resolve(block, self.passes, s, x, v, &mut part);
-        let (_, near_others) = self.candidates(isa, [&x[0], &x[1], &x[2]]);
-        if near_others & block & !back != 0 {
-            (*x, *v) = (x0, v0);
-            return todo;
-        }
-        stats.add(&part);
-        back | (todo & others)
+        left
     }
 
-    /// The block path's sphere, if the scene has one.
+    /// The block path's form of collider `k`, if it has one.
     #[cfg(test)]
-    pub(super) fn sphere_block(&self) -> Option<&SphereBlock> {
-        self.sphere.as_ref().map(|(_, b)| b)
+    pub(super) fn block(&self, k: usize) -> Option<&BlockCollider> {
+        self.blocks.get(k).and_then(|b| b.as_ref())
     }
 
     /// Resolves one free vertex: start-of-step position `s`, end-of-step `x`, `v`.

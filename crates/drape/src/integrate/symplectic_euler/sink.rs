@@ -37,9 +37,9 @@ impl Sink for AdvanceSink<'_> {
         if let Some(contacts) = self.contacts {
             let free = isa.mask_nonzero(w);
             let in_range = ((1u32 << lanes.end) - 1) & !((1u32 << lanes.start) - 1);
-            let (near, others) = contacts.candidates(isa, [&xn[0], &xn[1], &xn[2]]);
+            let near = contacts.candidates(isa, [&xn[0], &xn[1], &xn[2]]);
             // All at once where it can; the lanes it hands back go one by one below.
-            todo = contacts.resolve_block(isa, near & free & in_range, others, x, &mut xn, &mut vn, &mut acc.contacts);
+            todo = contacts.resolve_block(isa, near.any & free & in_range, &near, x, &mut xn, &mut vn, &mut acc.contacts);
         }
         if lanes == (0..LANES) {
             // The usual case, a whole block: interleaved stores of 16 vertices.

@@ -1,34 +1,45 @@
-//! The response to one sphere that neither moves nor turns, for a block of
-//! sixteen vertices at once — the common case of a cloth draped over a ball.
+//! The response to one collider that neither moves nor turns, a sphere or
+//! a floor (a plane whose normal is +Y), for a block of sixteen vertices at
+//! once — the common cases of a cloth draped over a ball or lying on the
+//! ground.
 //!
 //! Lane by lane it does exactly the arithmetic of the per-vertex path
-//! (`respond::resolve_vertex` with a sphere's `contact` and `apply`, whose
+//! (`respond::resolve_vertex` with the shape's `contact` and `apply`, whose
 //! frame maps are then plain translations), as one loop over the lanes per
 //! response that the compiler vectorises (checked in the assembly); so both
-//! paths give the same bits, which the tests check. A lane this path does not settle — the vertex at the very centre,
-//! or one found inside again after the move while more passes are allowed —
-//! is handed back to the per-vertex path, untouched.
+//! paths give the same bits, which the tests check. A lane this path does
+//! not settle — a vertex at the very centre of a sphere, or one found inside
+//! again after the move while more passes are allowed — is handed back to
+//! the per-vertex path, untouched.
 
 use super::ContactStats;
 use super::response::Response;
 use crate::forces::{LANES, Lane};
 
-/// One unmoving, unrotated sphere and how vertices inside it respond.
+/// The shape of a [`BlockCollider`], in the collider's frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum BlockShape {
+    /// A sphere of this radius [m] about the origin.
+    Sphere(f32),
+    /// The plane y = 0, solid below.
+    Floor,
+}
+
+/// One unmoving, unrotated collider and how vertices inside it respond.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct SphereBlock {
-    /// World centre [m].
-    pub centre: [f32; 3],
-    /// [m]
-    pub radius: f32,
+pub(crate) struct BlockCollider {
+    /// World position of the collider's origin [m].
+    pub origin: [f32; 3],
+    pub shape: BlockShape,
     /// The collider's thickness [m]: vertices are kept this far outside.
     pub thickness: f32,
     pub response: Response,
 }
 
 /// `contact` for one lane: whether `x` is deeper than `threshold` inside the
-/// sphere grown by its thickness, the collider-frame surface point, normal
-/// and penetration depth; and whether the lane is degenerate (at the centre,
-/// where the per-vertex path picks a direction, or not a number).
+/// collider grown by its thickness, the collider-frame surface point, normal
+/// and penetration depth; and whether the lane is degenerate (at a sphere's
+/// centre, where the per-vertex path picks a direction, or not a number).
 #[derive(Clone, Copy)]
 struct Contact {
     hit: bool,
@@ -38,22 +49,32 @@ struct Contact {
     depth: f32,
 }
 
-impl SphereBlock {
+impl BlockCollider {
     #[inline(always)]
     #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a > b)` is true for NaN, as the per-vertex path treats it
     fn contact(&self, x: [f32; 3], threshold: f32) -> Contact {
-        let (r, th) = (self.radius, self.thickness);
-        let p = [x[0] - self.centre[0], x[1] - self.centre[1], x[2] - self.centre[2]];
-        // sphere::culls with margin th − threshold, then sphere::project.
-        let reach = r + (th - threshold);
-        let d2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
-        // Not culled (NaN is not culled either: the per-vertex path then takes the centre case).
-        let near = !(d2 > reach * reach);
-        let d = d2.sqrt();
-        let normal = [p[0] / d, p[1] / d, p[2] / d];
-        let point = [normal[0] * r, normal[1] * r, normal[2] * r];
-        let depth = th - (d - r);
-        Contact { hit: near & (depth > threshold), degenerate: near & !(d2 > 0.0), point, normal, depth }
+        let th = self.thickness;
+        let p = [x[0] - self.origin[0], x[1] - self.origin[1], x[2] - self.origin[2]];
+        match self.shape {
+            BlockShape::Sphere(r) => {
+                // sphere::culls with margin th − threshold, then sphere::project.
+                let reach = r + (th - threshold);
+                let d2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+                // Not culled (NaN is not culled either: the per-vertex path then takes the centre case).
+                let near = !(d2 > reach * reach);
+                let d = d2.sqrt();
+                let normal = [p[0] / d, p[1] / d, p[2] / d];
+                let point = [normal[0] * r, normal[1] * r, normal[2] * r];
+                let depth = th - (d - r);
+                Contact { hit: near & (depth > threshold), degenerate: near & !(d2 > 0.0), point, normal, depth }
+            }
+            BlockShape::Floor => {
+                // plane::culls with margin th − threshold, then plane::project.
+                let near = !(p[1] > th - threshold);
+                let depth = th - p[1];
+                Contact { hit: near & (depth > threshold), degenerate: false, point: [p[0], 0.0, p[2]], normal: [0.0, 1.0, 0.0], depth }
+            }
+        }
     }
 
     /// Resolves the lanes `todo` of the block of end-of-step positions and
@@ -72,7 +93,7 @@ impl SphereBlock {
 
 crate::simd::multiversion! {
     #[inline(never)]
-    fn resolve_lanes(sphere: &SphereBlock, todo: u32, passes: u32, s: [&Lane; 3], x: &mut [Lane; 3], v: &mut [Lane; 3], stats: &mut ContactStats) -> u32 => resolve_body
+    fn resolve_lanes(block: &BlockCollider, todo: u32, passes: u32, s: [&Lane; 3], x: &mut [Lane; 3], v: &mut [Lane; 3], stats: &mut ContactStats) -> u32 => resolve_body
 }
 
 /// Per lane of a block: moved position and velocity, and the flags.
@@ -88,11 +109,11 @@ struct Outcome {
 
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn resolve_body(isa: impl crate::simd::Isa, sphere: &SphereBlock, todo: u32, passes: u32, s: [&Lane; 3], x: &mut [Lane; 3], v: &mut [Lane; 3], stats: &mut ContactStats) -> u32 {
-    let o = match sphere.response {
-        Response::Stick => sphere.lanes::<STICK>(0.0, s, x, v),
-        Response::Slide => sphere.lanes::<SLIDE>(0.0, s, x, v),
-        Response::Friction(mu) => sphere.lanes::<FRICTION>(mu, s, x, v),
+fn resolve_body(isa: impl crate::simd::Isa, block: &BlockCollider, todo: u32, passes: u32, s: [&Lane; 3], x: &mut [Lane; 3], v: &mut [Lane; 3], stats: &mut ContactStats) -> u32 {
+    let o = match block.response {
+        Response::Stick => block.lanes::<STICK>(0.0, s, x, v),
+        Response::Slide => block.lanes::<SLIDE>(0.0, s, x, v),
+        Response::Friction(mu) => block.lanes::<FRICTION>(mu, s, x, v),
     };
     let (hit, again, odd) = (isa.mask_nonzero(&o.hit) & todo, isa.mask_nonzero(&o.again), isa.mask_nonzero(&o.odd) & todo);
     let handed_back = odd | if passes > 1 { hit & again } else { 0 };
@@ -121,7 +142,7 @@ const STICK: u8 = 0;
 const SLIDE: u8 = 1;
 const FRICTION: u8 = 2;
 
-impl SphereBlock {
+impl BlockCollider {
     /// The response `KIND` (friction coefficient `mu`) of every lane, in one loop over the lanes.
     #[inline(always)]
     fn lanes<const KIND: u8>(&self, mu: f32, s: [&Lane; 3], x: &[Lane; 3], v: &[Lane; 3]) -> Outcome {
@@ -135,7 +156,7 @@ impl SphereBlock {
             let c = self.contact(xl, 0.0);
             let n = c.normal;
             // Frame::world(point) + n·thickness.
-            let surface: [f32; 3] = std::array::from_fn(|k| (self.centre[k] + c.point[k]) + n[k] * th);
+            let surface: [f32; 3] = std::array::from_fn(|k| (self.origin[k] + c.point[k]) + n[k] * th);
             let (target, vel, extra_odd) = match KIND {
                 STICK => {
                     let back = self.contact(sl, rounding(sl));
@@ -230,35 +251,59 @@ mod tests {
     #[test]
     fn a_block_at_once_gives_the_bits_of_one_vertex_at_a_time() {
         let (centre, r) = (Vec3::new(0.2, -0.5, 0.1), 0.4);
-        for response in [Response::Slide, Response::Stick, Response::Friction(0.5), Response::Friction(50.0)] {
-            for passes in [1, 4] {
-                let ball = Collider::new("ball", Shape::Sphere { radius: r }, ColliderMotion::Static(Pose::at(centre)), response, 0.01, "c").unwrap();
-                let model = ModelBuilder::new().cloth(ClothSpec::grid(GridSpec::new(1.0, 1.0, 4, 4))).collider(ball).build().unwrap();
-                let contacts = ContactQuery::new(&model, &crate::Control::NONE, 0.0, 0.01, passes).unwrap();
-                assert!(contacts.sphere_block().is_some(), "one fixed sphere takes the block path");
-                let (s, x0, v0) = block(centre, r);
-                let (mut x, mut v) = (x0, v0);
-                let mut stats = ContactStats::default();
-                let back = contacts.resolve_block(crate::simd::Plain, u32::MAX >> 16, 0, [&s[0], &s[1], &s[2]], &mut x, &mut v, &mut stats);
-                assert!(back & (1 << 7) != 0 && back & (1 << 13) != 0, "{response:?}: the centre and NaN lanes go back, {back:b}");
-                let mut want = ContactStats::default();
-                for l in 0..LANES {
-                    let lane = |a: &[Lane; 3]| Vec3::new(a[0][l], a[1][l], a[2][l]);
-                    let (mut xs, mut vs) = (lane(&x0), lane(&v0));
-                    contacts.resolve(lane(&s), &mut xs, &mut vs, &mut want);
-                    if back & (1 << l) != 0 {
-                        assert_eq!((lane(&x).to_array().map(f32::to_bits), lane(&v).to_array().map(f32::to_bits)), (lane(&x0).to_array().map(f32::to_bits), lane(&v0).to_array().map(f32::to_bits)), "lane {l} handed back untouched");
-                        // What the caller then does for it.
-                        let (mut xb, mut vb) = (lane(&x0), lane(&v0));
-                        contacts.resolve(lane(&s), &mut xb, &mut vb, &mut stats);
-                    } else {
-                        let bits = |p: Vec3| p.to_array().map(f32::to_bits);
-                        assert_eq!((bits(lane(&x)), bits(lane(&v))), (bits(xs), bits(vs)), "{response:?}, {passes} passes, lane {l}");
+        for shape in [Shape::Sphere { radius: r }, Shape::Plane] {
+            for response in [Response::Slide, Response::Stick, Response::Friction(0.5), Response::Friction(50.0)] {
+                for passes in [1, 4] {
+                    let c = Collider::new("c", shape.clone(), ColliderMotion::Static(Pose::at(centre)), response, 0.01, "c").unwrap();
+                    let model = ModelBuilder::new().cloth(ClothSpec::grid(GridSpec::new(1.0, 1.0, 4, 4))).collider(c).build().unwrap();
+                    let contacts = ContactQuery::new(&model, &crate::Control::NONE, 0.0, 0.01, passes).unwrap();
+                    assert!(contacts.block(0).is_some(), "{shape:?}: a fixed, unrotated one takes the block path");
+                    let (s, x0, v0) = block(centre, r);
+                    let (mut x, mut v) = (x0, v0);
+                    let mut stats = ContactStats::default();
+                    let near = contacts.candidates(crate::simd::Plain, [&x0[0], &x0[1], &x0[2]]);
+                    let back = contacts.resolve_block(crate::simd::Plain, u32::MAX >> 16, &near, [&s[0], &s[1], &s[2]], &mut x, &mut v, &mut stats);
+                    if let Shape::Sphere { .. } = shape {
+                        assert!(back & (1 << 7) != 0 && back & (1 << 13) != 0, "{response:?}: the centre and NaN lanes go back, {back:b}");
                     }
+                    let mut want = ContactStats::default();
+                    for l in 0..LANES {
+                        let lane = |a: &[Lane; 3]| Vec3::new(a[0][l], a[1][l], a[2][l]);
+                        let (mut xs, mut vs) = (lane(&x0), lane(&v0));
+                        contacts.resolve(lane(&s), &mut xs, &mut vs, &mut want);
+                        let bits = |p: Vec3| p.to_array().map(f32::to_bits);
+                        if back & (1 << l) != 0 {
+                            assert_eq!((bits(lane(&x)), bits(lane(&v))), (bits(lane(&x0)), bits(lane(&v0))), "lane {l} handed back untouched");
+                            // What the caller then does for it.
+                            let (mut xb, mut vb) = (lane(&x0), lane(&v0));
+                            contacts.resolve(lane(&s), &mut xb, &mut vb, &mut stats);
+                        } else {
+                            assert_eq!((bits(lane(&x)), bits(lane(&v))), (bits(xs), bits(vs)), "{shape:?}, {response:?}, {passes} passes, lane {l}");
+                        }
+                    }
+                    assert_eq!(stats, want, "{shape:?}, {response:?}, {passes} passes");
+                    assert!(want.contacts >= 6, "{shape:?}, {response:?}: many lanes are inside, {want:?}");
                 }
-                assert_eq!(stats, want, "{response:?}, {passes} passes");
-                assert!(want.contacts >= 8, "{response:?}: most lanes are inside, {want:?}");
             }
+        }
+    }
+
+    /// A turned or moving plane or sphere, and other shapes, keep the per-vertex path.
+    #[test]
+    fn only_fixed_unrotated_spheres_and_floors_take_the_block_path() {
+        let turned = Pose::new(Vec3::ZERO, glam::Quat::from_rotation_x(0.3));
+        let moving = ColliderMotion::Velocity { start: Pose::IDENTITY, linear: Vec3::new(0.0, 1e-6, 0.0), angular: Vec3::ZERO };
+        for (shape, motion, block) in [
+            (Shape::Plane, ColliderMotion::Static(Pose::IDENTITY), true),
+            (Shape::Plane, ColliderMotion::Static(turned), false),
+            (Shape::Plane, moving.clone(), false),
+            (Shape::Sphere { radius: 0.2 }, moving, false),
+            (Shape::Box { half_extents: Vec3::splat(0.1) }, ColliderMotion::Static(Pose::IDENTITY), false),
+        ] {
+            let c = Collider::new("c", shape.clone(), motion, Response::Slide, 0.0, "c").unwrap();
+            let model = ModelBuilder::new().cloth(ClothSpec::grid(GridSpec::new(1.0, 1.0, 4, 4))).collider(c).build().unwrap();
+            let contacts = ContactQuery::new(&model, &crate::Control::NONE, 0.0, 0.01, 4).unwrap();
+            assert_eq!(contacts.block(0).is_some(), block, "{shape:?}");
         }
     }
 }
