@@ -11,6 +11,7 @@
 //! takes --colliders LIST (sphere, moving-sphere, box, plane; default the
 //! lone sphere) for the speed of the general collider paths, or --mesh
 //! (its cloth as a mesh of the same vertices: the mesh cloths' path).
+//! Scene 4 is a garment: a 29k-vertex skirt on a mesh body above a floor.
 //! To time two builds against each other, alternate their binaries
 //! (`bench/ab.sh`).
 
@@ -33,12 +34,14 @@ fn main() {
     let marbles = if scene == 2 { Marbles::parse(&opt("--marbles").unwrap_or("back-up".into())).expect("--marbles: off, back-up or separate") } else { Marbles::Off };
     rayon::ThreadPoolBuilder::new().num_threads(threads).build_global().expect("one global thread pool");
     let model = match scene {
+        4 => peer_scenes::garment(),
         3 => peer_scenes::stiff_drape(n, num("--membrane", 2e4) as f32, num("--shear", 2e3) as f32, num("--bend", 20.0) as f32),
         1 if args.iter().any(|a| a == "--mesh") => peer_scenes::scene1_mesh(n),
         1 if opt("--colliders").is_some() => peer_scenes::scene1_with(n, &opt("--colliders").unwrap_or_default()).unwrap_or_else(|e| panic!("{e}")),
         _ => peer_scenes::model(scene, n, marbles),
     };
-    let dt = num("--dt", peer_scenes::dt(n) as f64) as f32;
+    let dt = num("--dt", if scene == 4 { 1.0 / 12000.0 } else { peer_scenes::dt(n) as f64 }) as f32;
+    let vertices = model.vertex_count() as f64;
     let integrator = opt("--integrator").map(|s| Integrator::parse(&s).unwrap_or_else(|| panic!("--integrator: one of {}", Integrator::names()))).unwrap_or_default();
     let sim_time = num("--sim-time", 0.0);
     let total = if sim_time > 0.0 { (sim_time / dt as f64).round() as u64 - warmup } else { num("--substeps", 1000.0) as u64 };
@@ -61,7 +64,7 @@ fn main() {
         let tb = Instant::now();
         let r = solver.steps(&model, &mut state, &Control::NONE, dt, count as u32).expect("the benchmark is stable");
         if count == 100 {
-            batch_rates.push(count as f64 * (n * n) as f64 / tb.elapsed().as_secs_f64());
+            batch_rates.push(count as f64 * vertices / tb.elapsed().as_secs_f64());
         }
         max_overlaps = max_overlaps.max(r.marbles.most_remaining_pairs);
         solve.merge(&r.solve);
@@ -79,7 +82,9 @@ fn main() {
     let (mut smax, mut ssum, mut smin, mut count) = (0.0f32, 0.0f64, f32::MAX, 0usize);
     for (s, kind) in model.springs().kind.iter().enumerate() {
         if *kind == drape::SpringKind::Structural {
-            let l = (p[model.springs().a[s] as usize] - p[model.springs().b[s] as usize]).length() / h;
+            // The grids' spacing (what the peers measure against), or a mesh's own rest lengths.
+            let rest = if scene == 4 { model.springs().rest[s] } else { h };
+            let l = (p[model.springs().a[s] as usize] - p[model.springs().b[s] as usize]).length() / rest;
             (smax, smin, ssum, count) = (smax.max(l), smin.min(l), ssum + l as f64, count + 1);
         }
     }
@@ -91,17 +96,17 @@ fn main() {
         solve.max_residual,
         solve.unconverged,
         total as f64 / wall,
-        total as f64 * (n * n) as f64 / wall,
+        total as f64 * vertices / wall,
         total as f64 * dt as f64 / wall,
         p.iter().all(|x| x.is_finite()),
         ssum / count as f64,
     );
-    if scene != 2 {
+    if scene == 1 || scene == 3 {
         let d: Vec<f32> = p.iter().map(|x| (*x - peer_scenes::SPHERE_CENTRE).length()).collect();
         let min = d.iter().copied().fold(f32::MAX, f32::min);
         let inside = d.iter().filter(|&&x| x < peer_scenes::SPHERE_RADIUS - 1e-6).count();
         json += &format!(", \"min_dist_minus_radius\": {:.6e}, \"n_inside\": {inside}", min - peer_scenes::SPHERE_RADIUS);
-    } else {
+    } else if scene == 2 {
         let crossings = drape::intersect::count_self_intersections(p, &model.triangles());
         json += &format!(", \"self_intersections\": {crossings}, \"overlapping_marble_pairs_max\": {max_overlaps}");
     }

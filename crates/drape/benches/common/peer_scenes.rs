@@ -13,10 +13,14 @@
 //! shear and bend moduli [N/m] given (default 2e4, 2e3, 20: stiff woven
 //! fabric), for the implicit integrator.
 //!
+//! Scene 4 ("garment", not a peer scene): a skirt-like tube of about 29k
+//! vertices, irregularly triangulated, hung by its waist around a body-like
+//! closed mesh (an ellipsoid), above a floor, y up; see [`garment`].
+//!
 //! Shared by `benches/step.rs` and `examples/peer_scene.rs` (through `#[path]`).
 #![allow(dead_code)]
 
-use drape::collide::{Collider, ColliderMotion, Pose, Response, Shape};
+use drape::collide::{Collider, ColliderMotion, MeshShape, Pose, Response, Shape};
 use drape::self_collision::{MarbleResponse, MarbleSettings};
 use drape::*;
 
@@ -139,4 +143,90 @@ fn finish((spec, b, marbles): (ClothSpec, ModelBuilder, Marbles)) -> Model {
         Marbles::Separate => Some(MarbleSettings::default().with_response(MarbleResponse::Separate { iterations: MarbleResponse::DEFAULT_SEPARATE_ITERATIONS })),
     };
     b.cloth(spec).self_collision(settings).build().expect("the benchmark scenes are valid")
+}
+
+/// Scene 4: a tube of 180 vertices around and 160 rows, 0.6 m long,
+/// flaring from a 0.19 m waist to a 0.3 m hem, each row turned by half a
+/// step from the last and every vertex jittered by up to a fifth of a step,
+/// each quad split along a diagonal picked at random (so vertex degrees
+/// vary from 4 to 8, as in a garment from a pattern tool). Its waist row is
+/// pinned around an ellipsoid body (semi-axes 0.16, 0.45, 0.12 m; a closed
+/// mesh of 1.2k vertices) with friction 0.4, above a floor at y = 0.
+/// 0.5 kg; per-spring k = 300 / 300 / 75 N/m and the peers' dashpots, so
+/// the peers' step of 1/12000 s is stable (the vertices are 17 times
+/// lighter than scene 1's at 128²).
+pub fn garment() -> Model {
+    let (around, rows) = (180u32, 160u32);
+    let mut h = 0x9E37_79B9u32;
+    let mut rnd = move || {
+        h ^= h << 13;
+        h ^= h >> 17;
+        h ^= h << 5;
+        h as f32 / u32::MAX as f32 - 0.5
+    };
+    let (top, length, waist, hem) = (1.05f32, 0.6f32, 0.19f32, 0.3f32);
+    let step = std::f32::consts::TAU / around as f32;
+    let mut positions = Vec::with_capacity((around * rows) as usize);
+    for j in 0..rows {
+        let t = j as f32 / (rows - 1) as f32;
+        let (y, r) = (top - t * length, waist + t * (hem - waist));
+        for i in 0..around {
+            let jitter = if j == 0 { 0.0 } else { 0.2 * rnd() };
+            let a = step * (i as f32 + 0.5 * (j % 2) as f32 + jitter);
+            let dy = if j == 0 || j == rows - 1 { 0.0 } else { 0.2 * rnd() * length / rows as f32 };
+            positions.push(Vec3::new(r * a.cos(), y + dy, r * a.sin()));
+        }
+    }
+    let id = |i: u32, j: u32| j * around + i % around;
+    let mut triangles = Vec::with_capacity((2 * around * rows) as usize);
+    for j in 0..rows - 1 {
+        for i in 0..around {
+            let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+            if rnd() < 0.0 {
+                triangles.extend([[a, b, c], [a, c, d]]);
+            } else {
+                triangles.extend([[a, b, d], [b, c, d]]);
+            }
+        }
+    }
+    let mut cloth = ClothSpec::mesh(positions, triangles);
+    cloth.mass = MassSpec::Total(0.5);
+    cloth.stiffness = StiffnessSet { structural: Stiffness::PerSpring(300.0), shear: Stiffness::PerSpring(300.0), bend: Stiffness::PerSpring(75.0) };
+    let z = 0.05 * std::f32::consts::SQRT_2;
+    cloth.damping = Damping { structural: z, shear: z, bend: z };
+    cloth.pins = vec![PinSpec::fixed(PinSelector::Vertices((0..around).collect()))];
+    let (body_positions, body_triangles) = ellipsoid(Vec3::new(0.16, 0.45, 0.12), 48, 24);
+    let body = MeshShape::new(body_positions, body_triangles, "collider[0]").expect("the ellipsoid is a closed mesh");
+    let body = Collider::fixed("body", Shape::Mesh(std::sync::Arc::new(body)), Pose::at(Vec3::new(0.0, 0.9, 0.0)), Response::Friction(0.4), "collider[0]").expect("the body is valid");
+    let floor = Collider::fixed("floor", Shape::Plane, Pose::IDENTITY, Response::Friction(0.5), "collider[1]").expect("the floor is valid");
+    let forces = ForceParams { gravity: Vec3::new(0.0, -9.81, 0.0), drag: 0.2, ..ForceParams::default() };
+    ModelBuilder::new().forces(forces).cloth(cloth).collider(body).collider(floor).build().expect("the garment scene is valid")
+}
+
+/// A closed ellipsoid mesh about the origin with the given semi-axes [m]:
+/// `around` segments about Y, `rings` rings of latitude between the poles.
+fn ellipsoid(axes: Vec3, around: u32, rings: u32) -> (Vec<Vec3>, Vec<[u32; 3]>) {
+    let mut positions = vec![Vec3::new(0.0, axes.y, 0.0)];
+    for k in 1..rings {
+        let theta = std::f32::consts::PI * k as f32 / rings as f32;
+        for i in 0..around {
+            let phi = std::f32::consts::TAU * i as f32 / around as f32;
+            positions.push(Vec3::new(axes.x * theta.sin() * phi.cos(), axes.y * theta.cos(), axes.z * theta.sin() * phi.sin()));
+        }
+    }
+    positions.push(Vec3::new(0.0, -axes.y, 0.0));
+    let bottom = positions.len() as u32 - 1;
+    let ring = |k: u32, i: u32| 1 + (k - 1) * around + i % around;
+    let mut triangles = Vec::new();
+    for i in 0..around {
+        triangles.push([0, ring(1, i + 1), ring(1, i)]);
+        triangles.push([bottom, ring(rings - 1, i), ring(rings - 1, i + 1)]);
+    }
+    for k in 1..rings - 1 {
+        for i in 0..around {
+            let (a, b, c, d) = (ring(k, i), ring(k, i + 1), ring(k + 1, i + 1), ring(k + 1, i));
+            triangles.extend([[a, b, c], [a, c, d]]);
+        }
+    }
+    (positions, triangles)
 }
