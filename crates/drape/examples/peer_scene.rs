@@ -2,7 +2,7 @@
 //! peers' format (see `shared/peers/`), so `bench/peers.sh` can put drape in
 //! the same table. Example:
 //! `cargo run --release -p drape --example peer_scene -- --scene 1 --n 128 --threads 2 --substeps 2000`
-//! Options: --scene 1|2, --n N, --threads T, --substeps S, --sim-time T [s]
+//! Options: --scene 1|2|3|4, --n N, --threads T, --substeps S, --sim-time T [s]
 //! (overrides --substeps), --warmup W, --marbles off|back-up|separate
 //! (scene 2, default back-up), --obj FILE (final mesh), --json FILE (append).
 //! Scene 3 is the stiff drape (scene 1's cloth at --membrane, --shear and
@@ -54,7 +54,7 @@ fn main() {
         solver.step(&model, &mut state, &Control::NONE, dt).expect("the benchmark is stable");
     }
     let t0 = Instant::now();
-    let mut max_overlaps = 0;
+    let (mut max_overlaps, mut most_contacts, mut still_inside) = (0, 0, 0);
     // In batches of 100 steps, as `drape run` steps a frame: one hand-off to the worker threads per batch.
     let mut left = total;
     // Each full batch's rate too: on a shared host the fastest batch shows the code's own speed.
@@ -67,6 +67,7 @@ fn main() {
             batch_rates.push(count as f64 * vertices / tb.elapsed().as_secs_f64());
         }
         max_overlaps = max_overlaps.max(r.marbles.most_remaining_pairs);
+        (most_contacts, still_inside) = (most_contacts.max(r.contacts.contacts), still_inside.max(r.contacts.still_inside));
         solve.merge(&r.solve);
         left -= count;
     }
@@ -109,6 +110,8 @@ fn main() {
     } else if scene == 2 {
         let crossings = drape::intersect::count_self_intersections(p, &model.triangles());
         json += &format!(", \"self_intersections\": {crossings}, \"overlapping_marble_pairs_max\": {max_overlaps}");
+    } else {
+        json += &format!(", \"vertices\": {vertices}, \"contacts_max\": {most_contacts}, \"still_inside_max\": {still_inside}");
     }
     json += "}";
     println!("{json}");

@@ -299,8 +299,8 @@ fn many_colliders_act_as_the_one_that_touches() {
 }
 
 /// With a few colliders (the per-step frames on the stack), the block path
-/// takes the lanes near the unmoving sphere and no other collider, the
-/// per-vertex path the rest. The oracle is the per-vertex path alone, which
+/// takes the lanes near the unmoving sphere or the floor and no other
+/// collider, the per-vertex path the rest. The oracle is the per-vertex path alone, which
 /// more than 16 colliders force: a ball sunk into a floor, a tilted plane
 /// and a box the cloth also reaches, and far colliders, give the same bits
 /// both ways; and a floor and a box the cloth never reaches change nothing.

@@ -13,9 +13,10 @@
 //! shear and bend moduli [N/m] given (default 2e4, 2e3, 20: stiff woven
 //! fabric), for the implicit integrator.
 //!
-//! Scene 4 ("garment", not a peer scene): a skirt-like tube of about 29k
+//! Scene 4 ("garment", not a peer scene): a skirt-like tube of 28 800
 //! vertices, irregularly triangulated, hung by its waist around a body-like
-//! closed mesh (an ellipsoid), above a floor, y up; see [`garment`].
+//! closed mesh (an ellipsoid) that it settles onto, above a floor, y up;
+//! see [`garment`].
 //!
 //! Shared by `benches/step.rs` and `examples/peer_scene.rs` (through `#[path]`).
 #![allow(dead_code)]
@@ -145,16 +146,18 @@ fn finish((spec, b, marbles): (ClothSpec, ModelBuilder, Marbles)) -> Model {
     b.cloth(spec).self_collision(settings).build().expect("the benchmark scenes are valid")
 }
 
-/// Scene 4: a tube of 180 vertices around and 160 rows, 0.6 m long,
-/// flaring from a 0.19 m waist to a 0.3 m hem, each row turned by half a
-/// step from the last and every vertex jittered by up to a fifth of a step,
-/// each quad split along a diagonal picked at random (so vertex degrees
-/// vary from 4 to 8, as in a garment from a pattern tool). Its waist row is
-/// pinned around an ellipsoid body (semi-axes 0.16, 0.45, 0.12 m; a closed
-/// mesh of 1.2k vertices) with friction 0.4, above a floor at y = 0.
-/// 0.5 kg; per-spring k = 300 / 300 / 75 N/m and the peers' dashpots, so
-/// the peers' step of 1/12000 s is stable (the vertices are 17 times
-/// lighter than scene 1's at 128²).
+/// Scene 4: a skirt-like tube of 180 vertices around and 160 rows, 0.7 m
+/// long, hung by its waist around an ellipsoid body (semi-axes 0.2, 0.45,
+/// 0.15 m about y = 0.9 m; a closed mesh of 1106 vertices) with friction
+/// 0.4, above a floor at y = 0. The tube starts 1 cm outside the body's
+/// widest section at or above each row, so it clears the body at first and
+/// settles onto the hips as it falls. Each row is turned by half a step from
+/// the last, every vertex moved by up to a tenth of a step either way, and
+/// each quad split along a diagonal picked at random, so vertex degrees vary
+/// from 4 to 8, as in a garment from a pattern tool. 0.5 kg; per-spring
+/// k = 300 / 300 / 75 N/m and the peers' dashpots: with vertices 3.5× lighter
+/// and springs 3.3× softer than scene 1's at 128², the peers' step of
+/// 1/12000 s is stable.
 pub fn garment() -> Model {
     let (around, rows) = (180u32, 160u32);
     let mut h = 0x9E37_79B9u32;
@@ -164,17 +167,22 @@ pub fn garment() -> Model {
         h ^= h << 5;
         h as f32 / u32::MAX as f32 - 0.5
     };
-    let (top, length, waist, hem) = (1.05f32, 0.6f32, 0.19f32, 0.3f32);
+    let (axes, centre) = (Vec3::new(0.2, 0.45, 0.15), 0.9f32);
+    let (top, length, clearance) = (1.2f32, 0.7f32, 0.01f32);
+    // The body's semi-axes in x and z at height y.
+    let section = |y: f32| (1.0 - ((y - centre) / axes.y).powi(2)).max(0.0).sqrt();
     let step = std::f32::consts::TAU / around as f32;
     let mut positions = Vec::with_capacity((around * rows) as usize);
+    let mut widest = 0.0f32;
     for j in 0..rows {
-        let t = j as f32 / (rows - 1) as f32;
-        let (y, r) = (top - t * length, waist + t * (hem - waist));
+        let y = top - length * j as f32 / (rows - 1) as f32;
+        widest = widest.max(section(y));
+        let (rx, rz) = (axes.x * widest + clearance, axes.z * widest + clearance);
         for i in 0..around {
             let jitter = if j == 0 { 0.0 } else { 0.2 * rnd() };
             let a = step * (i as f32 + 0.5 * (j % 2) as f32 + jitter);
             let dy = if j == 0 || j == rows - 1 { 0.0 } else { 0.2 * rnd() * length / rows as f32 };
-            positions.push(Vec3::new(r * a.cos(), y + dy, r * a.sin()));
+            positions.push(Vec3::new(rx * a.cos(), y + dy, rz * a.sin()));
         }
     }
     let id = |i: u32, j: u32| j * around + i % around;
@@ -195,9 +203,9 @@ pub fn garment() -> Model {
     let z = 0.05 * std::f32::consts::SQRT_2;
     cloth.damping = Damping { structural: z, shear: z, bend: z };
     cloth.pins = vec![PinSpec::fixed(PinSelector::Vertices((0..around).collect()))];
-    let (body_positions, body_triangles) = ellipsoid(Vec3::new(0.16, 0.45, 0.12), 48, 24);
+    let (body_positions, body_triangles) = ellipsoid(axes, 48, 24);
     let body = MeshShape::new(body_positions, body_triangles, "collider[0]").expect("the ellipsoid is a closed mesh");
-    let body = Collider::fixed("body", Shape::Mesh(std::sync::Arc::new(body)), Pose::at(Vec3::new(0.0, 0.9, 0.0)), Response::Friction(0.4), "collider[0]").expect("the body is valid");
+    let body = Collider::fixed("body", Shape::Mesh(std::sync::Arc::new(body)), Pose::at(Vec3::new(0.0, centre, 0.0)), Response::Friction(0.4), "collider[0]").expect("the body is valid");
     let floor = Collider::fixed("floor", Shape::Plane, Pose::IDENTITY, Response::Friction(0.5), "collider[1]").expect("the floor is valid");
     let forces = ForceParams { gravity: Vec3::new(0.0, -9.81, 0.0), drag: 0.2, ..ForceParams::default() };
     ModelBuilder::new().forces(forces).cloth(cloth).collider(body).collider(floor).build().expect("the garment scene is valid")

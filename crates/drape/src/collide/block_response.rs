@@ -261,11 +261,12 @@ mod tests {
                     let (s, x0, v0) = block(centre, r);
                     let (mut x, mut v) = (x0, v0);
                     let mut stats = ContactStats::default();
-                    let near = contacts.candidates(crate::simd::Plain, [&x0[0], &x0[1], &x0[2]]);
-                    let back = contacts.resolve_block(crate::simd::Plain, u32::MAX >> 16, &near, [&s[0], &s[1], &s[2]], &mut x, &mut v, &mut stats);
+                    // The block collider itself, on every lane (NaN included, which `candidates` never passes on).
+                    let back = contacts.block(0).unwrap().resolve(u32::MAX >> 16, passes, [&s[0], &s[1], &s[2]], &mut x, &mut v, &mut stats);
                     if let Shape::Sphere { .. } = shape {
                         assert!(back & (1 << 7) != 0 && back & (1 << 13) != 0, "{response:?}: the centre and NaN lanes go back, {back:b}");
                     }
+                    assert!(stats.contacts >= 6, "{shape:?}, {response:?}: the block settled only {} lanes", stats.contacts);
                     let mut want = ContactStats::default();
                     for l in 0..LANES {
                         let lane = |a: &[Lane; 3]| Vec3::new(a[0][l], a[1][l], a[2][l]);
