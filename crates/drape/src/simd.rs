@@ -503,6 +503,20 @@ mod avx512 {
 mod tests {
     use super::{Avx512, Isa, Plain};
 
+    /// Calls the generic function `$f` with every instruction set this processor has.
+    macro_rules! on_every_isa {
+        ($f:ident) => {
+            $f(Plain);
+            #[cfg(target_arch = "x86_64")]
+            if let Some(w) = super::Avx2::detect() {
+                $f(w);
+            }
+            if let Some(w) = Avx512::detect() {
+                $f(w);
+            }
+        };
+    }
+
     fn masks_agree_with_lane_by_lane_comparisons(isa: impl Isa) {
         let name = std::any::type_name_of_val(&isa);
         let mut a = [0.0f32; 16];
@@ -539,14 +553,7 @@ mod tests {
 
     #[test]
     fn masks_agree_with_the_lane_by_lane_comparisons() {
-        masks_agree_with_lane_by_lane_comparisons(Plain);
-        #[cfg(target_arch = "x86_64")]
-        if let Some(w) = super::Avx2::detect() {
-            masks_agree_with_lane_by_lane_comparisons(w);
-        }
-        if let Some(w) = Avx512::detect() {
-            masks_agree_with_lane_by_lane_comparisons(w);
-        }
+        on_every_isa!(masks_agree_with_lane_by_lane_comparisons);
     }
 
     fn gathers_read_the_indexed_points(isa: impl Isa) {
@@ -565,14 +572,7 @@ mod tests {
 
     #[test]
     fn every_copy_of_the_gather_reads_the_indexed_points() {
-        gathers_read_the_indexed_points(Plain);
-        #[cfg(target_arch = "x86_64")]
-        if let Some(w) = super::Avx2::detect() {
-            gathers_read_the_indexed_points(w);
-        }
-        if let Some(w) = Avx512::detect() {
-            gathers_read_the_indexed_points(w);
-        }
+        on_every_isa!(gathers_read_the_indexed_points);
     }
 
     fn interleave_round_trip(isa: impl Isa) {
@@ -594,10 +594,7 @@ mod tests {
 
     #[test]
     fn interleave_and_deinterleave_are_inverse_and_exact() {
-        interleave_round_trip(Plain);
-        if let Some(w) = Avx512::detect() {
-            interleave_round_trip(w);
-        }
+        on_every_isa!(interleave_round_trip);
     }
 
     /// The kernels' three copies (AVX-512, AVX2 with FMA, plain with `fmaf`

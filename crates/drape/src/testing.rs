@@ -2,10 +2,10 @@
 //! oracles of the fast paths and models no builder makes. Not part of the
 //! API users should rely on.
 
+use crate::ForceParams;
 use crate::forces::{ForceLayout, Forces, Inputs};
 use crate::model::{ClothInfo, Model, Springs};
 use crate::topology::{Csr, SpringKind};
-use crate::ForceParams;
 use glam::Vec3;
 
 /// Two point masses [kg] joined by one undamped spring of stiffness `k`
@@ -68,4 +68,37 @@ pub fn first_overstretched(model: &Model, x: &[Vec3], limit: f32) -> Option<usiz
 /// the solver runs its steps.
 pub fn on_worker<R: Send>(f: impl FnOnce() -> R + Send) -> R {
     crate::parallel::Pool::default().run(f)
+}
+
+/// A tiny deterministic generator (xorshift32) for tests and benchmark
+/// scenes: the same numbers on every machine and every run.
+#[derive(Debug, Clone)]
+pub struct Xorshift32(u32);
+
+impl Xorshift32 {
+    /// A generator from `seed`; 0 is moved to 1 (xorshift stays at 0).
+    pub fn new(seed: u32) -> Xorshift32 {
+        Xorshift32(seed.max(1))
+    }
+    pub fn next_u32(&mut self) -> u32 {
+        let mut h = self.0;
+        h ^= h << 13;
+        h ^= h >> 17;
+        h ^= h << 5;
+        self.0 = h;
+        h
+    }
+    /// Uniform in [−0.5, 0.5].
+    pub fn centred(&mut self) -> f32 {
+        self.next_u32() as f32 / u32::MAX as f32 - 0.5
+    }
+}
+
+/// The model's rest positions moved by up to 5 mm per axis, and velocities
+/// up to 0.5 m/s per axis, drawn from `seed`: a loaded state for oracles.
+pub fn perturbed(model: &Model, seed: u32) -> (Vec<Vec3>, Vec<Vec3>) {
+    let mut r = Xorshift32::new(seed.wrapping_mul(0x9E37_79B9) | 1);
+    let x = model.rest_positions().iter().map(|p| *p + 0.01 * Vec3::new(r.centred(), r.centred(), r.centred())).collect();
+    let v = model.rest_positions().iter().map(|_| Vec3::new(r.centred(), r.centred(), r.centred())).collect();
+    (x, v)
 }

@@ -2,20 +2,6 @@
 
 use drape::*;
 
-fn perturbed(model: &Model, seed: u32) -> (Vec<Vec3>, Vec<Vec3>) {
-    // A small deterministic hash for pseudo-random offsets.
-    let mut h = seed.wrapping_mul(0x9E37_79B9) | 1;
-    let mut r = move || {
-        h ^= h << 13;
-        h ^= h >> 17;
-        h ^= h << 5;
-        (h as f32 / u32::MAX as f32) - 0.5
-    };
-    let x = model.rest_positions().iter().map(|p| *p + 0.01 * Vec3::new(r(), r(), r())).collect();
-    let v = model.rest_positions().iter().map(|_| Vec3::new(r(), r(), r())).collect();
-    (x, v)
-}
-
 #[test]
 fn grid_stencil_matches_the_gather_bit_for_bit() {
     for (nx, ny, modulus) in [(37u32, 23u32, true), (64, 64, false), (5, 9, true), (21, 40, false), (5, 5, true), (6, 40, false), (130, 7, true)] {
@@ -30,7 +16,7 @@ fn grid_stencil_matches_the_gather_bit_for_bit() {
         let mesh = ClothSpec::mesh(vec![Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::ONE], vec![[0, 1, 2], [1, 3, 2]]);
         let model = ModelBuilder::new().cloth(mesh).cloth(spec.clone()).cloth(spec).build().unwrap();
         assert_eq!(drape::testing::stencil_count(&model), 2, "{nx}x{ny}: both grids get a stencil");
-        let (x, v) = perturbed(&model, nx * 1000 + ny);
+        let (x, v) = drape::testing::perturbed(&model, nx * 1000 + ny);
         let n = model.vertex_count();
         let (a, b) = (drape::testing::forces(&model, &x, &v, false), drape::testing::forces(&model, &x, &v, true));
         assert!(a.iter().any(|f| f.length() > 1.0), "springs should be loaded");
@@ -48,7 +34,7 @@ fn grid_stencil_matches_the_gather_bit_for_bit() {
 fn fused_symplectic_step_matches_the_reference_update() {
     let spec = ClothSpec::grid(GridSpec::new(1.0, 1.0, 33, 29)).with_pins(vec![PinSpec::fixed(PinSelector::Corners(vec![Corner::I0J0, Corner::INJ0]))]);
     let model = ModelBuilder::new().cloth(spec).build().unwrap();
-    let (x, v) = perturbed(&model, 7);
+    let (x, v) = drape::testing::perturbed(&model, 7);
     let mut state = State::new(&model);
     state.positions = x.clone();
     state.velocities = v.clone();

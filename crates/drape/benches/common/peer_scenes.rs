@@ -160,13 +160,8 @@ fn finish((spec, b, marbles): (ClothSpec, ModelBuilder, Marbles)) -> Model {
 /// 1/12000 s is stable.
 pub fn garment() -> Model {
     let (around, rows) = (180u32, 160u32);
-    let mut h = 0x9E37_79B9u32;
-    let mut rnd = move || {
-        h ^= h << 13;
-        h ^= h >> 17;
-        h ^= h << 5;
-        h as f32 / u32::MAX as f32 - 0.5
-    };
+    let mut r = drape::testing::Xorshift32::new(0x9E37_79B9);
+    let mut rnd = move || r.centred();
     let (axes, centre) = (Vec3::new(0.2, 0.45, 0.15), 0.9f32);
     let (top, length, clearance) = (1.2f32, 0.7f32, 0.01f32);
     // The body's semi-axes in x and z at height y.

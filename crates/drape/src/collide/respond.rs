@@ -234,8 +234,7 @@ impl ContactQuery<'_> {
             if gap > margin || best.is_some_and(|(g, _)| g <= gap) {
                 continue;
             }
-            let normal = f.rotate(proj.normal);
-            let surface = f.world(proj.point) + normal * c.thickness();
+            let (normal, surface) = surface(c, f, &proj);
             best = Some((gap, Touch { normal, velocity: f.surface_velocity(surface), response: a.response }));
         }
         best.map(|(_, t)| t)
@@ -334,11 +333,18 @@ fn rounding(x: Vec3) -> f32 {
     2.0 * f32::EPSILON * (1.0 + x.abs().max_element())
 }
 
+/// The world normal at a projection and the point of the grown surface
+/// there, a thickness out along it.
+#[inline]
+fn surface(c: &Collider, f: &Frame, proj: &Projection) -> (Vec3, Vec3) {
+    let n = f.rotate(proj.normal);
+    (n, f.world(proj.point) + n * c.thickness())
+}
+
 /// Moves one vertex out of one collider with its response and sets its velocity.
 fn apply(a: &Active, proj: &Projection, s: Vec3, x: &mut Vec3, v: &mut Vec3) {
     let (c, f, response) = (a.collider, &a.frame, a.response);
-    let n = f.rotate(proj.normal);
-    let surface = f.world(proj.point) + n * c.thickness();
+    let (n, surface) = surface(c, f, proj);
     match response {
         Response::Stick => {
             let carried = f.carry(s);

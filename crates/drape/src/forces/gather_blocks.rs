@@ -124,13 +124,8 @@ mod tests {
     fn ragged(n: u32, seed: u32) -> ClothSpec {
         let m = ModelBuilder::new().cloth(ClothSpec::grid(GridSpec::new(1.0, 1.0, n, n))).build().unwrap();
         let count = m.rest_positions.len();
-        let mut h = seed | 1;
-        let mut rnd = move || {
-            h ^= h << 13;
-            h ^= h >> 17;
-            h ^= h << 5;
-            h
-        };
+        let mut r = crate::testing::Xorshift32::new(seed | 1);
+        let mut rnd = move || r.next_u32();
         let mut order: Vec<u32> = (0..count as u32).collect();
         for i in (1..count).rev() {
             order.swap(i, rnd() as usize % (i + 1));
@@ -144,19 +139,6 @@ mod tests {
         ClothSpec::mesh(positions, triangles)
     }
 
-    fn perturbed(model: &Model) -> (Vec<Vec3>, Vec<Vec3>) {
-        let mut h = 0x2545_f491u32;
-        let mut r = move || {
-            h ^= h << 13;
-            h ^= h >> 17;
-            h ^= h << 5;
-            h as f32 / u32::MAX as f32 - 0.5
-        };
-        let x = model.rest_positions.iter().map(|p| *p + 0.01 * Vec3::new(r(), r(), r())).collect();
-        let v = model.rest_positions.iter().map(|_| Vec3::new(r(), r(), r())).collect();
-        (x, v)
-    }
-
     /// Blocks give the gather's forces and stretch verdict bit for bit: two
     /// ragged meshes around a grid (two runs of blocks, part-filled last
     /// blocks), on 1, 2 and 3 threads, a stretched spring included.
@@ -167,7 +149,7 @@ mod tests {
                 let model = ModelBuilder::new().cloth(ragged(n, n)).cloth(ClothSpec::grid(GridSpec::new(1.0, 1.0, 11, 7))).cloth(ragged(n + 3, 7 * n)).build().unwrap();
                 let layout = ForceLayout::new(&model);
                 assert_eq!(layout.block_runs(), 2, "a run of blocks on each side of the grid");
-                let (mut x, v) = perturbed(&model);
+                let (mut x, v) = crate::testing::perturbed(&model, n);
                 for stretch in [None, Some(1.2f32)] {
                     if stretch.is_some() {
                         x[5] += Vec3::new(0.2, 0.0, 0.0); // one vertex far out: its springs are long

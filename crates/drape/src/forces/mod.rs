@@ -25,10 +25,10 @@ use crate::parallel;
 use banding::Banding;
 use glam::Vec3;
 use grid_stencil::GridStencil;
-use std::ops::Range;
-use stencil::BandScratch;
 pub(crate) use layout::ForceLayout;
 pub(crate) use sink::{ForceSink, Sink};
+use std::ops::Range;
+use stencil::BandScratch;
 pub(crate) use stencil::{LANES, Lane};
 
 /// A force evaluator: the model's springs in the kernels' layouts, and the
@@ -303,31 +303,27 @@ fn blocks_chunk_body<I: crate::simd::Isa, S: Sink>(isa: I, ctx: &Context, gb: &g
 
 /// The gather in blocks for the vertices of `gb`, whose outputs are `a`, `b`.
 fn blocks_range<S: Sink>(ctx: &Context, gb: &gather_blocks::GatherBlocks, sink: &S, a: &mut [S::A], b: &mut [S::B]) -> Tally {
-    // As `gather_range`, in chunks of whole blocks.
-    const MAX_CHUNKS: usize = 64;
-    let chunk = a.len().div_ceil(MAX_CHUNKS).max(CHUNK).next_multiple_of(LANES);
-    let mut parts = [Tally::default(); MAX_CHUNKS];
-    let chunks = a.len().div_ceil(chunk);
     let first = gb.first;
-    parallel::for_each_chunk2_with(a, b, chunk, &mut parts[..chunks], |k, ca, cb, acc| {
-        let blocks = k * chunk / LANES..(k * chunk + ca.len()).div_ceil(LANES);
-        blocks_chunk(ctx, gb, blocks, sink, (ca, cb, first + k * chunk), acc)
-    });
-    let mut stats = Tally::default();
-    for p in &parts[..chunks] {
-        stats.add(p);
-    }
-    stats
+    in_chunks(a, b, LANES, |start, ca, cb, acc| {
+        let blocks = start / LANES..(start + ca.len()).div_ceil(LANES);
+        blocks_chunk(ctx, gb, blocks, sink, (ca, cb, first + start), acc)
+    })
 }
 
 /// The general gather for the vertices whose outputs are `a`, `b`, from global vertex `start`.
 fn gather_range<S: Sink>(ctx: &Context, sink: &S, a: &mut [S::A], b: &mut [S::B], start: usize) -> Tally {
-    // At most MAX_CHUNKS work items of at least CHUNK vertices, each with its statistics.
+    in_chunks(a, b, 1, |k, ca, cb, acc| gather_chunk(ctx, sink, start + k, ca, cb, acc))
+}
+
+/// Runs `work(offset, ca, cb, tally)` in parallel over at most 64 chunks of
+/// `a`, `b` of at least CHUNK vertices, each a multiple of `align` long
+/// (`offset`: the chunk's first index), and adds the chunks' tallies in order.
+fn in_chunks<A: Send, B: Send>(a: &mut [A], b: &mut [B], align: usize, work: impl Fn(usize, &mut [A], &mut [B], &mut Tally) + Sync) -> Tally {
     const MAX_CHUNKS: usize = 64;
-    let chunk = a.len().div_ceil(MAX_CHUNKS).max(CHUNK);
+    let chunk = a.len().div_ceil(MAX_CHUNKS).max(CHUNK).next_multiple_of(align);
     let mut parts = [Tally::default(); MAX_CHUNKS];
     let chunks = a.len().div_ceil(chunk);
-    parallel::for_each_chunk2_with(a, b, chunk, &mut parts[..chunks], |k, ca, cb, acc| gather_chunk(ctx, sink, start + k * chunk, ca, cb, acc));
+    parallel::for_each_chunk2_with(a, b, chunk, &mut parts[..chunks], |k, ca, cb, acc| work(k * chunk, ca, cb, acc));
     let mut stats = Tally::default();
     for p in &parts[..chunks] {
         stats.add(p);

@@ -36,8 +36,7 @@ use glam::Vec3;
 use multigrid::Multigrid;
 use system::{CHUNK, Rows};
 
-pub(super) const REGISTRATION: Registration =
-    Registration { name: "backward-euler", aliases: &["implicit-euler", "implicit"], implicit: true, build: |m, s| Box::new(BackwardEuler::new(m, s)) };
+pub(super) const REGISTRATION: Registration = Registration { name: "backward-euler", aliases: &["implicit-euler", "implicit"], implicit: true, build: |m, s| Box::new(BackwardEuler::new(m, s)) };
 
 #[derive(Debug, Clone)]
 struct BackwardEuler {
@@ -46,8 +45,6 @@ struct BackwardEuler {
     max_iterations: u32,
     /// Forces at the start of the step [N].
     f0: Vec<Vec3>,
-    /// Velocities at the start of the step [m/s].
-    v0: Vec<Vec3>,
     rows: Vec<Rows>,
     multigrid: Multigrid,
     /// Search direction and A times it.
@@ -66,7 +63,6 @@ impl BackwardEuler {
             tolerance: settings.implicit.tolerance,
             max_iterations: settings.implicit.max_iterations,
             f0: vec![Vec3::ZERO; n],
-            v0: vec![Vec3::ZERO; n],
             pq: vec![0.0; rows.len()],
             multigrid: Multigrid::new(model, &rows),
             rows,
@@ -172,11 +168,8 @@ impl TimeStepper for BackwardEuler {
         }
         // The weight's impulse over the step: the scale of a cloth at rest, whose b is near 0.
         let weight = h as f64 * model.forces().gravity.length() as f64 * mm.sqrt();
-        // The start-of-step velocities, lent to the solve (which borrows self mutably).
-        self.v0.clone_from(&state.velocities);
-        let v0 = std::mem::take(&mut self.v0);
         let scale = bb.sqrt().max(weight);
-        let mut solve = self.solve(scale, &v0, held > 0);
+        let mut solve = self.solve(scale, v, held > 0);
         solve.contacts = held;
         // The constraint impulses of the contacts, for their friction.
         if held > 0 {
@@ -185,12 +178,12 @@ impl TimeStepper for BackwardEuler {
             // neighbours then move knowing it stays (friction applied after
             // the solve alone would let them pull away from it, step after step).
             let q = &self.q;
-            parallel::for_each_item(&mut self.rows, |_, r| r.stick(model, &v0, q));
+            parallel::for_each_item(&mut self.rows, |_, r| r.stick(model, v, q));
             if self.rows.iter().any(|r| r.newly_held > 0) {
                 if self.multigrid.active() {
                     self.multigrid.load(model, &self.rows);
                 }
-                let again = self.solve(scale, &v0, true);
+                let again = self.solve(scale, v, true);
                 solve.iterations += again.iterations;
                 solve.max_iterations = solve.iterations as u32;
                 solve.max_residual = again.max_residual;
@@ -198,7 +191,6 @@ impl TimeStepper for BackwardEuler {
                 product_of_solution(&self.rows, &mut self.p, &mut self.q, &mut self.pq);
             }
         }
-        self.v0 = v0;
         let q = (held > 0).then_some(&self.q[..]);
         parallel::for_each_chunk2_with(&mut state.positions, &mut state.velocities, CHUNK, &mut self.rows, |_, xs, vs, r| {
             r.velocities(model, q, vs);
@@ -215,7 +207,7 @@ impl TimeStepper for BackwardEuler {
 
 #[cfg(test)]
 mod tests {
-    use super::multigrid::COARSEST_FOR_TESTS;
+    use super::multigrid::COARSEST;
     use super::*;
     use crate::collide::{Collider, ContactQuery, Pose, Response, Shape};
     use crate::{ClothSpec, Control, Corner, GridSpec, ImplicitSettings, ModelBuilder, PinSelector, PinSpec};
@@ -253,7 +245,7 @@ mod tests {
         let (with, stats, hierarchy) = run(false);
         let (without, oracle, _) = run(true);
         assert!(hierarchy.levels.len() >= 2, "{} levels", hierarchy.levels.len());
-        assert!(hierarchy.levels.last().unwrap().len() <= COARSEST_FOR_TESTS);
+        assert!(hierarchy.levels.last().unwrap().len() <= COARSEST);
         assert!(stats.contacts > 500 && stats.contacts == oracle.contacts, "{stats:?} {oracle:?}");
         assert!(stats.unconverged == 0 && oracle.unconverged == 0, "{stats:?} {oracle:?}");
         assert!(stats.iterations * 4 < oracle.iterations, "multigrid {} iterations against block Jacobi's {}", stats.iterations, oracle.iterations);

@@ -20,9 +20,7 @@ use glam::{Mat3, Vec3};
 
 /// The hierarchy coarsens until a level has at most this many vertices (or
 /// stops shrinking); its last level is solved directly.
-const COARSEST: usize = 48;
-#[cfg(test)]
-pub(super) const COARSEST_FOR_TESTS: usize = COARSEST;
+pub(super) const COARSEST: usize = 48;
 
 /// A coarsest level larger than this (a mesh that stopped pairing up early)
 /// is not factored: block Jacobi alone preconditions.
@@ -90,7 +88,6 @@ pub(super) struct Multigrid {
     z: Vec<Vec3>,
     q: Vec<Vec3>,
     t: Vec<Vec3>,
-    dots: Vec<f64>,
 }
 
 /// A weighted graph as rows of (neighbour, weight), neighbours sorted.
@@ -126,10 +123,12 @@ impl Multigrid {
                 break;
             }
             let g = coarsen(&graph, &parent, coarse);
-            let offsets: Vec<u32> = std::iter::once(0).chain(g.iter().scan(0u32, |acc, row| {
-                *acc += row.len() as u32;
-                Some(*acc)
-            })).collect();
+            let offsets: Vec<u32> = std::iter::once(0)
+                .chain(g.iter().scan(0u32, |acc, row| {
+                    *acc += row.len() as u32;
+                    Some(*acc)
+                }))
+                .collect();
             let cols: Vec<u32> = g.iter().flat_map(|row| row.iter().map(|&(j, _)| j)).collect();
             let slot = entries
                 .iter()
@@ -162,17 +161,7 @@ impl Multigrid {
         if levels.last().is_some_and(|l: &Level| l.len() > MAX_DENSE) {
             levels.clear();
         }
-        Multigrid {
-            levels,
-            dense: Vec::new(),
-            dense_y: Vec::new(),
-            projectors: vec![Mat3::ZERO; n],
-            r: vec![Vec3::ZERO; n],
-            z: vec![Vec3::ZERO; n],
-            q: vec![Vec3::ZERO; n],
-            t: vec![Vec3::ZERO; n],
-            dots: vec![0.0; rows.len()],
-        }
+        Multigrid { levels, dense: Vec::new(), dense_y: Vec::new(), projectors: vec![Mat3::ZERO; n], r: vec![Vec3::ZERO; n], z: vec![Vec3::ZERO; n], q: vec![Vec3::ZERO; n], t: vec![Vec3::ZERO; n] }
     }
 
     /// True when there is a coarse level: else block Jacobi alone preconditions.
@@ -212,7 +201,9 @@ impl Multigrid {
             }
             above = level;
         }
-        for level in &mut self.levels {
+        // The coarsest level is factored densely below; its smoother is never used.
+        let (_, smoothed) = self.levels.split_last_mut().expect("an active hierarchy");
+        for level in smoothed {
             for (inv, d) in level.inv.iter_mut().zip(&level.diag) {
                 *inv = d.inverse();
             }
@@ -256,7 +247,9 @@ impl Multigrid {
     /// q = A·z on the fine level.
     fn fine_product(&mut self, rows: &[Rows]) {
         let z = &self.z;
-        parallel::for_each_chunk_with(&mut self.q, CHUNK, &mut self.dots, |k, q, d| *d = rows[k].times(z, q));
+        parallel::for_each_chunk(&mut self.q, CHUNK, |first, q| {
+            rows[first / CHUNK].times(z, q);
+        });
     }
 }
 

@@ -245,7 +245,6 @@ impl Rows {
         let mut count = 0;
         for r in 0..self.len() {
             let i = self.first + r;
-            self.contact[r] = None;
             if !self.free[r] {
                 continue;
             }

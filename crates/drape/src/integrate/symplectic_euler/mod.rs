@@ -65,13 +65,8 @@ mod tests {
         let ball = Collider::fixed("ball", Shape::Sphere { radius: 0.3 }, Pose::at(Vec3::new(0.1, -0.2, 0.0)), Response::Friction(0.4), "collider[0]").unwrap();
         let model = ModelBuilder::new().cloth(spec).collider(ball).build().unwrap();
         let n = model.vertex_count();
-        let mut h = 0x2545_f491u32;
-        let mut rnd = move || {
-            h ^= h << 13;
-            h ^= h >> 17;
-            h ^= h << 5;
-            h
-        };
+        let mut r = crate::testing::Xorshift32::new(0x2545_f491);
+        let mut rnd = move || r.next_u32();
         let x: Vec<Vec3> = model.rest_positions.iter().map(|p| *p + 0.002 * Vec3::new(rnd() as f32, rnd() as f32, rnd() as f32) / u32::MAX as f32).collect();
         let v: Vec<Vec3> = (0..n).map(|i| Vec3::new((i % 5) as f32, -60.0, 0.0)).collect();
         let at = Inputs { x: &x, v: &v, inv_mass: &model.inv_mass, stretch2: None };
