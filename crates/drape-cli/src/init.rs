@@ -1,9 +1,9 @@
 //! `drape init NAME [PATH]`: writes a built-in scene as an editable file.
 
 use crate::Failure;
-use crate::builtin;
 use anyhow::{anyhow, bail};
 use drape_io::OutputDir;
+use drape_io::builtin;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 

@@ -8,7 +8,6 @@
 //! and a checkpoint are kept; `drape resume DIR` continues it).
 
 mod budget;
-mod builtin;
 #[cfg(feature = "render")]
 mod camera;
 mod check;
@@ -27,7 +26,6 @@ mod resume;
 mod run;
 #[cfg(feature = "render")]
 mod run_film;
-mod scene_arg;
 mod session;
 mod torus;
 #[cfg(feature = "render")]
@@ -128,7 +126,7 @@ fn main() -> ExitCode {
         #[cfg(feature = "render")]
         Command::View(args) => view::view(args),
         Command::Scenes => {
-            for b in builtin::BUILTINS {
+            for b in drape_io::builtin::BUILTINS {
                 println!("{:<24} {}", b.name, b.description());
             }
             Ok(())

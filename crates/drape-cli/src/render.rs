@@ -6,7 +6,6 @@ use crate::camera;
 use crate::picture::{PictureArgs, Recording, thin};
 use crate::progress::{FrameStatus, Progress};
 use crate::render_progress::RenderProgress;
-use crate::scene_arg;
 use anyhow::anyhow;
 use clap::Args;
 use drape::{Solver, State};
@@ -42,7 +41,7 @@ pub struct RenderArgs {
 
 pub fn render(args: RenderArgs) -> Result<(), Failure> {
     let load = |name: &str| -> Result<Scene, Failure> {
-        let mut scene = scene_arg::load(name).map_err(Failure::Input)?;
+        let mut scene = drape_io::builtin::plan_scene_arg(name).and_then(|p| p.build()).map_err(Failure::input)?;
         if let Some(n) = args.frames {
             scene.timing.frames = n;
         }

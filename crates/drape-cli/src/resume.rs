@@ -9,7 +9,7 @@ use crate::{Failure, budget, run};
 use anyhow::{Context, anyhow};
 use clap::Args;
 use drape_io::OutputDir;
-use drape_io::checkpoint::{CHECKPOINT_FILE_NAME, Checkpoint, RunSettings, fingerprint};
+use drape_io::checkpoint::{CHECKPOINT_FILE_NAME, Checkpoint, RunSettings};
 use drape_io::export::{Format, Layout, frame_file_name, resumed_exporter};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -66,19 +66,7 @@ pub fn resume(args: ResumeArgs) -> Result<(), Failure> {
     budget::check(estimate, frames, format, &args.dir, args.force).map_err(Failure::Input)?;
     let mut scene = plan.build().map_err(Failure::input)?;
     scene.timing.frames = frames;
-    let built = fingerprint(&scene);
-    if built != ckpt.model_fingerprint || ckpt.state.positions.len() != scene.model.vertex_count() {
-        return Err(Failure::Input(anyhow!(
-            "{label}: this drape ({}) builds another model from the stored scene than drape {} did when it wrote the checkpoint (fingerprint {built:016x}, expected {:016x}); resume with that version",
-            env!("CARGO_PKG_VERSION"),
-            ckpt.drape_version,
-            ckpt.model_fingerprint
-        )));
-    }
-    let kept = if format == Format::Glb { ckpt.frame as usize + 1 } else { 0 };
-    if ckpt.kept_frames.len() != kept || ckpt.kept_frames.iter().any(|f| f.len() != scene.model.vertex_count()) {
-        return Err(Failure::Input(anyhow!("{label}: invalid: it keeps {} frames for {} output at frame {}", ckpt.kept_frames.len(), format.name(), ckpt.frame)));
-    }
+    ckpt.check_resumable(&scene).map_err(|e| Failure::Input(anyhow!("{label}: {e}")))?;
     #[cfg(feature = "render")]
     let film = {
         let mut film = crate::run_film::RunFilm::prepare(args.render.as_deref(), &args.picture, &scene, args.quiet).map_err(Failure::Input)?;

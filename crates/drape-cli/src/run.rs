@@ -4,7 +4,7 @@
 use crate::Failure;
 use crate::interrupt::Interrupt;
 use crate::session::{FrameObserver, Outcome, Session};
-use crate::{budget, report, scene_arg};
+use crate::{budget, report};
 use anyhow::{Context, anyhow};
 use clap::Args;
 use clap::builder::{PossibleValuesParser, TypedValueParser};
@@ -82,7 +82,7 @@ pub fn start_threads(threads: Option<u32>) -> Result<(), Failure> {
 
 pub fn run(args: RunArgs) -> Result<(), Failure> {
     start_threads(args.threads)?;
-    let plan = scene_arg::plan(&args.scene).map_err(Failure::Input)?;
+    let plan = drape_io::builtin::plan_scene_arg(&args.scene).map_err(Failure::input)?;
     let frames = args.frames.unwrap_or(plan.timing.frames);
     let format = args.format.unwrap_or(plan.format);
     let dir = args.out.clone().or_else(|| plan.output_dir.clone()).unwrap_or_else(|| PathBuf::from("out").join(&plan.name));

@@ -4,12 +4,11 @@
 use crate::Failure;
 use crate::camera;
 use crate::picture::{check_folder, parse_size};
-use crate::scene_arg;
 use anyhow::bail;
 use clap::Args;
+use drape_render::RenderOptions;
 use drape_render::encode::OutputKind;
 use drape_render::viewer::{self, ModelSimulation, Screenshot, ViewerOptions};
-use drape_render::RenderOptions;
 use std::path::{Path, PathBuf};
 
 #[derive(Args)]
@@ -36,7 +35,7 @@ pub struct ViewArgs {
 }
 
 pub fn view(args: ViewArgs) -> Result<(), Failure> {
-    let scene = scene_arg::load(&args.scene).map_err(Failure::Input)?;
+    let scene = drape_io::builtin::plan_scene_arg(&args.scene).and_then(|p| p.build()).map_err(Failure::input)?;
     let size = match &args.size {
         Some(s) => parse_size(s).map_err(Failure::Input)?,
         None => ViewerOptions::default().size,

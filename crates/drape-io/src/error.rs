@@ -51,6 +51,9 @@ pub enum SceneError {
     /// scene names it.
     #[error("{error} (the mesh of {} at {})", one_line(field), one_line(&location.to_string()))]
     Mesh { location: Location, field: String, error: Box<MeshError> },
+    /// Neither a file nor the name of a built-in scene.
+    #[error("{}", one_line(&format!("unknown scene `{name}`: no such file, and no built-in scene of that name (built-in scenes: {builtins})")))]
+    Unknown { name: String, builtins: String },
 }
 
 /// `s` with its control characters escaped as Rust writes them (`\n`, `\u{1b}`).
@@ -69,7 +72,7 @@ impl SceneError {
     /// The field path the error refers to (empty when it is not about a field).
     pub fn field(&self) -> &str {
         match self {
-            SceneError::Read { .. } => "",
+            SceneError::Read { .. } | SceneError::Unknown { .. } => "",
             SceneError::Invalid { field, .. } | SceneError::Mesh { field, .. } => field,
         }
     }

@@ -6,8 +6,10 @@
 //! - [`mesh`]: a small OBJ reader (errors with file and line) and writer.
 //! - [`export`]: OBJ and binary PLY sequences and a single animated GLB, each
 //!   file written atomically, with cleanup of a failed run's files.
+//! - [`builtin`]: the scenes of `scenes/`, compiled in.
 //! - [`checkpoint`]: the versioned binary file from which a run resumes.
 
+pub mod builtin;
 pub mod checkpoint;
 pub mod error;
 pub mod export;

@@ -131,6 +131,26 @@ pub struct CheckpointView<'a> {
 }
 
 impl Checkpoint {
+    /// Whether `scene`, rebuilt from this checkpoint's source by this drape,
+    /// is the model the checkpoint's state belongs to; the error says why not.
+    pub fn check_resumable(&self, scene: &crate::Scene) -> Result<(), String> {
+        let built = fingerprint(scene);
+        let n = scene.model.vertex_count();
+        if built != self.model_fingerprint || self.state.positions.len() != n {
+            return Err(format!(
+                "this drape ({}) builds another model from the stored scene than drape {} did when it wrote the checkpoint (fingerprint {built:016x}, expected {:016x}); resume with that version",
+                env!("CARGO_PKG_VERSION"),
+                self.drape_version,
+                self.model_fingerprint
+            ));
+        }
+        let kept = if self.run.format == Format::Glb { self.frame as usize + 1 } else { 0 };
+        if self.kept_frames.len() != kept || self.kept_frames.iter().any(|f| f.len() != n) {
+            return Err(format!("invalid: it keeps {} frames for {} output at frame {}", self.kept_frames.len(), self.run.format.name(), self.frame));
+        }
+        Ok(())
+    }
+
     pub fn view(&self) -> CheckpointView<'_> {
         CheckpointView {
             drape_version: &self.drape_version,

@@ -97,7 +97,7 @@ impl Layout {
 }
 
 /// Receives the frames of a run and writes them.
-pub trait Exporter {
+pub trait Exporter: Send + Sync {
     /// Called for every frame in order, the first one (index 0) being the
     /// initial state at time 0 [s].
     fn frame(&mut self, out: &mut OutputDir, index: usize, time: f64, positions: &[Vec3]) -> Result<(), ExportError>;

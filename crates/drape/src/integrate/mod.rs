@@ -124,7 +124,7 @@ impl std::fmt::Debug for Integrator {
 }
 
 /// One integrator's stepping, with the scratch and layouts it owns.
-pub(crate) trait TimeStepper: Send + std::fmt::Debug + BoxedClone {
+pub(crate) trait TimeStepper: Send + Sync + std::fmt::Debug + BoxedClone {
     /// Advances the positions and velocities of `state` over `step` (not
     /// its time or step counter, which the solver owns); `start` receives
     /// the start-of-step positions.
