@@ -13,7 +13,7 @@ if [ $# -eq 0 ]; then
   set -- "$root/target/release/examples/peer_scene"
 fi
 N=${N:-128}; SUBSTEPS=${SUBSTEPS:-4000}; REPEAT=${REPEAT:-3}; THREADS=${THREADS:-2}
-VARIANTS=${VARIANTS:-"sphere moving-sphere box sphere,plane plane,sphere,box"}
+VARIANTS=${VARIANTS:-"sphere moving-sphere box mesh-sphere sphere,plane plane,sphere,box plane,sphere,box,mesh-sphere"}
 out=$(mktemp)
 for r in $(seq 1 "$REPEAT"); do
   for v in $VARIANTS; do

@@ -72,7 +72,12 @@ fn contact_query_agrees_with_the_full_query_near_and_far() {
         let full = mesh.project(x);
         assert_eq!(shape.project_local(x), full);
         match shape.contact_local(x, 0.01) {
-            Some(q) => assert_eq!(q, full, "{x}"),
+            // Near the surface the grid finds the closest point: the same up to rounding.
+            Some(q) => {
+                assert_eq!(q.inside, full.inside, "{x}: {q:?} vs {full:?}");
+                assert!((q.distance - full.distance).abs() <= 1e-6 && (q.point - full.point).length() <= 1e-6, "{x}: {q:?} vs {full:?}");
+                assert!((q.normal - full.normal).length() <= 1e-4, "{x}: {q:?} vs {full:?}");
+            }
             None => assert!(full.distance > 0.01, "no contact answer for a point within the margin: {x} {full:?}"),
         }
         none += shape.contact_local(x, 0.01).is_none() as u32;
@@ -151,4 +156,57 @@ fn a_100k_triangle_mesh_builds_and_answers_like_brute_force() {
             assert_eq!(q.inside, winding_number(pos, tri, x) > 0.5, "{x}");
         }
     }
+}
+
+/// `contact` (the near-surface grid) against brute force: every point within
+/// the margin outside, and every point inside, gets the true projection;
+/// points farther out may be culled but are never answered wrongly.
+fn check_contact_against_brute_force(mesh: &MeshShape, pts: &[Vec3], margin: f32) -> (u32, u32) {
+    let (pos, tri) = (mesh.positions(), mesh.triangles());
+    let (mut answered, mut culled) = (0, 0);
+    for &p in pts {
+        let brute = brute_distance(pos, tri, p) as f32;
+        let inside = winding_number(pos, tri, p) > 0.5;
+        match mesh.contact(p, margin) {
+            None => {
+                assert!(!inside && brute > margin - 1e-5, "{p}: culled, but at {brute} m, inside {inside}");
+                culled += 1;
+            }
+            Some(q) => {
+                let ctx = format!("{p}: {q:?}, brute-force distance {brute}, inside {inside}");
+                assert!((q.distance.abs() - brute).abs() <= 1e-5, "distance: {ctx}");
+                assert!(brute_distance(pos, tri, q.point) <= 1e-5, "point not on the mesh: {ctx}");
+                if brute > 1e-4 {
+                    assert_eq!(q.inside, inside, "inside: {ctx}");
+                    let away = (p - q.point).normalize() * if q.inside { -1.0 } else { 1.0 };
+                    assert!((q.normal - away).length() < 1e-3, "normal direction: {ctx}");
+                }
+                answered += 1;
+            }
+        }
+    }
+    (answered, culled)
+}
+
+#[test]
+fn contact_queries_near_the_surface_match_brute_force() {
+    let (p, t) = torus(0.5, 0.2, 24, 12, "torus").unwrap();
+    let mesh = MeshShape::new(p, t, "mesh").unwrap();
+    let mut rng = Rng::new(21);
+    let pts = sample(&mut rng, mesh.positions(), 3000, 3000, 0.05);
+    for margin in [0.0, 0.003, 0.02, 0.2] {
+        // (0.2 m is beyond the grid's reach: the tree walk answers.)
+        let (answered, culled) = check_contact_against_brute_force(&mesh, &pts, margin);
+        assert!(answered > 1000 && culled > 300, "margin {margin}: {answered} answered, {culled} culled");
+    }
+}
+
+#[test]
+fn contact_queries_of_a_fine_mesh_match_brute_force() {
+    let (p, t) = torus(0.5, 0.2, 250, 200, "torus").unwrap();
+    let mesh = MeshShape::new(p, t, "m").unwrap();
+    let mut rng = Rng::new(23);
+    let pts = sample(&mut rng, mesh.positions(), 300, 300, 0.01);
+    let (answered, culled) = check_contact_against_brute_force(&mesh, &pts, 0.002);
+    assert!(answered > 50 && culled > 50, "{answered} answered, {culled} culled");
 }

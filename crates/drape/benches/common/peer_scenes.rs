@@ -89,7 +89,8 @@ pub fn scene1_mesh(n: u32) -> Model {
 /// Scene 1's cloth with other colliders in place of its sphere: a
 /// comma-separated list of `sphere` (the benchmark's), `moving-sphere` (it,
 /// moving at 1 µm/s), `box` (a cube of the sphere's size at its place,
-/// turned 30° about z), `plane` (a floor 2 m below, never touched). For the
+/// turned 30° about z), `mesh-sphere` (the sphere as a closed mesh of 5120
+/// triangles), `plane` (a floor 2 m below, never touched). For the
 /// speed of the general collider paths against the lone sphere's.
 pub fn scene1_with(n: u32, colliders: &str) -> Result<Model, String> {
     let (spec, mut b) = cloth_and_forces(1, n);
@@ -102,9 +103,14 @@ pub fn scene1_with(n: u32, colliders: &str) -> Result<Model, String> {
                 Collider::new("ball", ball, ColliderMotion::Velocity { start: Pose::at(SPHERE_CENTRE), linear: Vec3::new(1e-6, 0.0, 0.0), angular: Vec3::ZERO }, Response::Slide, 0.0, &field)
             }
             "box" => Collider::fixed("box", Shape::Box { half_extents: Vec3::splat(SPHERE_RADIUS) }, Pose::new(SPHERE_CENTRE, Quat::from_rotation_z(30f32.to_radians())), Response::Slide, &field),
+            "mesh-sphere" => {
+                let (positions, triangles) = ellipsoid(Vec3::splat(SPHERE_RADIUS), 64, 41);
+                let mesh = MeshShape::new(positions, triangles, &field).map_err(|e| e.to_string())?;
+                Collider::fixed("ball", Shape::Mesh(std::sync::Arc::new(mesh)), Pose::at(SPHERE_CENTRE), Response::Slide, &field)
+            }
             // The plane's normal is its frame's +Y: turned onto +Z, the scene's up.
             "plane" => Collider::fixed("floor", Shape::Plane, Pose::new(Vec3::new(0.0, 0.0, -2.0), Quat::from_rotation_x(90f32.to_radians())), Response::Slide, &field),
-            other => return Err(format!("--colliders: {other:?} is not one of sphere, moving-sphere, box, plane")),
+            other => return Err(format!("--colliders: {other:?} is not one of sphere, moving-sphere, box, mesh-sphere, plane")),
         };
         b = b.collider(c.map_err(|e| e.to_string())?);
     }

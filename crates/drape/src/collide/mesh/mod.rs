@@ -1,9 +1,11 @@
-//! A closed triangle mesh collider. Queries go through parry3d's `TriMesh`:
-//! a BVH finds the closest triangle, and the angle-weighted pseudo-normal of
-//! the closest feature (face, edge or vertex) says whether the point is
-//! inside — exact for a closed, consistently wound mesh.
+//! A closed triangle mesh collider. The closest triangle is found by a grid
+//! for the contact queries of points near the surface (`surface_grid`, the
+//! step's hot path), else by parry3d's `TriMesh` BVH; the angle-weighted
+//! pseudo-normal of the closest feature (face, edge or vertex) says whether
+//! the point is inside — exact for a closed, consistently wound mesh.
 
 mod ray_inside;
+mod surface_grid;
 mod torus;
 mod validate;
 
@@ -14,6 +16,7 @@ use crate::error::ModelError;
 use glam::Vec3;
 use parry3d::query::PointQueryWithLocation;
 use parry3d::shape::{TriMesh, TriMeshFlags, TrianglePointLocation};
+use surface_grid::{Near, SurfaceGrid};
 
 /// A validated closed mesh with its acceleration structure. Build it once and
 /// share it (`Arc`) between colliders.
@@ -29,6 +32,8 @@ pub struct MeshShape {
     /// directly; farther points are first tested with a ray (2 % of the
     /// bounding box's diagonal).
     reach: f32,
+    /// Contact queries near the surface, for margins within its reach.
+    grid: SurfaceGrid,
 }
 
 impl std::fmt::Debug for MeshShape {
@@ -68,7 +73,10 @@ impl MeshShape {
         let mesh = TriMesh::with_flags(positions, triangles, TriMeshFlags::ORIENTED)
             .map_err(|e| super::invalid(field.to_string(), format!("cannot build the mesh: {e}")))?;
         let reach = 0.02 * (max - min).length();
-        Ok(MeshShape { mesh, min, max, volume: signed.abs(), reversed, reach })
+        // Two edges' reach keeps every cell's list of triangles short on fine meshes (about 20).
+        let edges: f32 = mesh.indices().iter().map(|t| (mesh.vertices()[t[1] as usize] - mesh.vertices()[t[0] as usize]).length()).sum();
+        let grid = SurfaceGrid::new(&mesh, reach.min(2.0 * edges / mesh.num_triangles() as f32));
+        Ok(MeshShape { mesh, min, max, volume: signed.abs(), reversed, reach, grid })
     }
 
     pub fn positions(&self) -> &[Vec3] {
@@ -98,9 +106,17 @@ impl MeshShape {
         if p.cmplt(self.min - m).any() || p.cmpgt(self.max + m).any() {
             return None;
         }
+        if margin <= self.grid.reach {
+            return match self.grid.near(&self.mesh, p, margin) {
+                Near::Closest { point, pseudo_normal } => Some(self.projection(p, point, (p - point).dot(pseudo_normal) < 0.0, || pseudo_normal)),
+                Near::FarOutside => None,
+                Near::FarInside => Some(self.project(p)),
+                Near::Far => ray_inside::is_inside(&self.mesh, p).then(|| self.project(p)),
+            };
+        }
         let reach = margin.max(self.reach);
         match self.mesh.project_local_point_and_get_location_with_max_dist(p, false, reach) {
-            Some((proj, (tri, location))) => Some(self.projection(p, proj.point, proj.is_inside, tri, location)),
+            Some((proj, (tri, location))) => Some(self.projection(p, proj.point, proj.is_inside, || self.pseudo_normal(tri, location))),
             // Farther than `reach` from the surface: outside, or deep inside.
             None => ray_inside::is_inside(&self.mesh, p).then(|| self.project(p)),
         }
@@ -109,21 +125,18 @@ impl MeshShape {
     /// Closest surface point, outward normal and inside test (collider frame).
     pub fn project(&self, p: Vec3) -> Projection {
         let (proj, (tri, location)) = self.mesh.project_local_point_and_get_location(p, false);
-        self.projection(p, proj.point, proj.is_inside, tri, location)
+        self.projection(p, proj.point, proj.is_inside, || self.pseudo_normal(tri, location))
     }
 
-    fn projection(&self, p: Vec3, point: Vec3, is_inside: bool, tri: u32, location: TrianglePointLocation) -> Projection {
+    /// `on_surface` gives the normal where the offset to `point` is too short to.
+    fn projection(&self, p: Vec3, point: Vec3, is_inside: bool, on_surface: impl FnOnce() -> Vec3) -> Projection {
         let diff = p - point;
         let d = diff.length();
         let inside = is_inside && d > 0.0;
         // Far from the surface the offset gives the normal; on it (where the
         // offset's direction is noise) the feature's pseudo-normal does.
         let scale = 1.0 + p.abs().max_element();
-        let normal = if d > 1e-6 * scale {
-            if inside { -diff / d } else { diff / d }
-        } else {
-            self.pseudo_normal(tri, location)
-        };
+        let normal = if d > 1e-6 * scale { if inside { -diff / d } else { diff / d } } else { on_surface() };
         Projection { point, normal, inside, distance: if inside { -d } else { d } }
     }
 
