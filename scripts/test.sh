@@ -1,13 +1,21 @@
 #!/usr/bin/env bash
-# Every test: the Rust workspace's, then the Python package's (built into a
-# virtual environment under target/, pytest). One command, as the README says.
+# Every test: the Rust workspace's, then the Python package's. One command,
+# as the README says.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 cargo test --workspace
 
-# The Python package: maturin builds the extension (dev profile, which
-# reuses the dependencies the Rust tests just built) into target/pyenv.
+# The Python package, as maturin would lay it out, in target/pypkg: its
+# Python files and the extension built with the test profile, so that it
+# reuses what `cargo test` just compiled (maturin's own build would compile
+# every dependency again). Its tools come from a virtual environment,
+# target/pyenv, made on first use.
 bash python/setup-venv.sh target/pyenv
-(cd python && VIRTUAL_ENV="$PWD/../target/pyenv" ../target/pyenv/bin/maturin develop --quiet)
-target/pyenv/bin/python -m pytest -q python/tests
+PYO3_BUILD_EXTENSION_MODULE=1 PYO3_PYTHON="$PWD/target/pyenv/bin/python" cargo build --quiet --profile test -p drape-py
+rm -rf target/pypkg && mkdir -p target/pypkg
+cp -r python/drape target/pypkg/
+cp target/debug/lib_drape.so target/pypkg/drape/_drape.abi3.so
+# The package's metadata must still make a source distribution.
+(cd python && ../target/pyenv/bin/maturin sdist --out ../target/pypkg/sdist >/dev/null 2>&1)
+PYTHONPATH="$PWD/target/pypkg" target/pyenv/bin/python -m pytest -q -p no:cacheprovider python/tests

@@ -20,7 +20,7 @@ VICTIM = 5
 def variants(n):
     vs = [{"cloth[0].mass": round(0.1 + 0.01 * i, 3), "forces.wind": [0.2 * (i % 4), 0.0, 0.0]} for i in range(n)]
     # The task to kill runs longer, so that it is surely killed mid-run.
-    vs[VICTIM]["simulation.frames"] = 240
+    vs[VICTIM]["simulation.frames"] = 600
     return vs
 
 
@@ -59,7 +59,7 @@ def run_with_a_kill(tmp_path, backend, n, **kw):
     worker.join()
     victim = results[VICTIM]
     assert victim["attempts"] == 2 and killed != os.getpid()
-    assert victim["resumed_from"] is not None and 0 < victim["resumed_from"] < 240, "it went on from its checkpoint"
+    assert victim["resumed_from"] is not None and 0 < victim["resumed_from"] < 600, "it went on from its checkpoint"
     check_against_serial(tmp_path, scene, vs, results)
     return results
 
