@@ -30,6 +30,11 @@ pub struct RunStats {
     /// Self-intersecting triangle pairs: at the last frame, the most and where.
     last_intersections: usize,
     max_intersections: (usize, u64),
+    /// Cloth edges inside a collider (with `--check-intersections` and
+    /// colliders): at the last frame, and the most and where, over the
+    /// frames this run simulated (a checkpoint does not keep them).
+    last_crossings: usize,
+    max_crossings: (usize, u64),
     /// The implicit integrator's linear solves over the run (steps 0 when explicit).
     pub solve: SolveStats,
     /// Total and kinetic energy at the end [J].
@@ -53,6 +58,10 @@ impl RunStats {
         if check_intersections {
             s.last_intersections = drape::intersect::count_self_intersections(&state.positions, &model.triangles());
             s.max_intersections = (s.last_intersections, 0);
+            if s.colliders {
+                s.last_crossings = drape::intersect::count_collider_crossings(model, &state.positions, state.time);
+                s.max_crossings = (s.last_crossings, 0);
+            }
         }
         s
     }
@@ -118,6 +127,14 @@ impl RunStats {
                 self.max_intersections = (n, frame);
             }
             parts.push(format!("self-intersections {n}"));
+            if self.colliders {
+                let n = drape::intersect::count_collider_crossings(model, &state.positions, state.time);
+                self.last_crossings = n;
+                if n > self.max_crossings.0 {
+                    self.max_crossings = (n, frame);
+                }
+                parts.push(format!("edges inside colliders {n}"));
+            }
         }
         parts.join("  ")
     }
@@ -161,6 +178,12 @@ impl RunStats {
                 "self-intersecting triangle pairs: {} at the end, at most {} (frame {})",
                 self.last_intersections, self.max_intersections.0, self.max_intersections.1
             ));
+            if self.colliders {
+                out.push(format!(
+                    "cloth edges inside colliders (deeper than 1 % of their length): {} at the end, at most {} (frame {}) of the frames this run simulated",
+                    self.last_crossings, self.max_crossings.0, self.max_crossings.1
+                ));
+            }
         }
         out
     }

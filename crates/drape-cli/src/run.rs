@@ -43,7 +43,9 @@ pub struct RunArgs {
     #[arg(long)]
     pub profile: bool,
     /// Count the pairs of triangles that intersect each other (sharing no
-    /// vertex) after every frame, and report them per frame and at the end.
+    /// vertex) after every frame, and in scenes with colliders the cloth
+    /// edges that pass into one (deeper than 1 % of their length); report
+    /// them per frame and at the end.
     #[arg(long)]
     pub check_intersections: bool,
     /// Print nothing but errors (no progress, no summary, no warnings).

@@ -103,3 +103,13 @@ fn init_writes_a_mesh_scene_with_its_mesh_and_it_runs() {
     let o = drape(&dir, &["run", "mine.toml", "--frames", "1", "--out", "o", "-q"]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
+
+#[test]
+fn check_intersections_counts_cloth_edges_inside_colliders() {
+    let dir = scratch("collider-crossings");
+    let o = drape(&dir, &["run", "drape-on-sphere", "--frames", "6", "--out", "o", "--check-intersections"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let counts: Vec<usize> = stderr(&o).lines().filter_map(|l| l.split("edges inside colliders ").nth(1)).map(|n| n.trim().parse().unwrap()).collect();
+    assert_eq!(counts, vec![0; 6], "{}", stderr(&o));
+    assert!(stdout(&o).contains("cloth edges inside colliders (deeper than 1 % of their length): 0 at the end"), "{}", stdout(&o));
+}

@@ -388,3 +388,32 @@ fn a_cloth_on_a_floor_gives_the_bits_of_the_per_vertex_path() {
         assert!(block == plain, "{response:?}: the block path differs from the per-vertex path");
     }
 }
+
+/// The easy model's known hole, seen by the crossing check: a cloth
+/// falling onto a rod thinner than its cells keeps every vertex outside it,
+/// while its edges pass through. A fine cloth draped on a sphere has no
+/// edge inside it.
+#[test]
+fn the_crossing_check_sees_edges_through_a_thin_rod_and_none_on_a_sphere() {
+    // A capsule of radius 4 mm along x (its axis turned from y), under a 32² cloth with 3.2 cm cells.
+    let rod = collider(Shape::Capsule { radius: 0.004, half_height: 1.0 }, Pose::new(Vec3::ZERO, Quat::from_rotation_z(std::f32::consts::FRAC_PI_2)), Response::Slide);
+    let m = model(square(1.0, 32, Vec3::new(0.0, 0.05, 0.0)), vec![rod]);
+    let (mut state, mut solver) = (State::new(&m), Solver::new(&m, SolverSettings::default()));
+    let mut counts = Vec::new();
+    for _ in 0..60 {
+        solver.steps(&m, &mut state, &Control::NONE, DT, 10).unwrap();
+        counts.push(intersect::count_collider_crossings(&m, &state.positions, state.time));
+    }
+    assert_eq!(counts[0], 0, "{counts:?}");
+    assert!(counts.iter().max().unwrap() >= &32, "a row of edges per column passes the rod: {counts:?}");
+    assert_eq!(*counts.last().unwrap(), 0, "and the cloth ends below it: {counts:?}");
+    assert!(state.positions.iter().all(|p| p.y < -0.05), "it fell through");
+
+    let ball = collider(Shape::Sphere { radius: 0.3 }, Pose::IDENTITY, Response::Slide);
+    let m = model(pinned_at_two_corners(square(1.0, 64, Vec3::new(0.0, 0.35, 0.0))), vec![ball]);
+    let (mut state, mut solver) = (State::new(&m), Solver::new(&m, SolverSettings::default()));
+    for _ in 0..40 {
+        solver.steps(&m, &mut state, &Control::NONE, DT / 2.0, 30).unwrap();
+        assert_eq!(intersect::count_collider_crossings(&m, &state.positions, state.time), 0, "at t = {}", state.time);
+    }
+}

@@ -1,5 +1,6 @@
 //! The self-intersection check: how many pairs of triangles that share no
-//! vertex intersect. A cloth that passed through itself has such pairs; one
+//! vertex intersect (and, in `colliders`, how many cloth edges pass into a
+//! collider). A cloth that passed through itself has such pairs; one
 //! that only folded onto itself has none.
 //!
 //! Broad phase: a [`bvh::Bvh`] over the triangles' boxes, queried once per
@@ -11,10 +12,12 @@
 //! non-finite corner or a repeated index (see [`skipped_triangles`]).
 
 pub mod bvh;
+mod colliders;
 mod expansion;
 mod predicates;
 pub mod triangle;
 
+pub use colliders::count_collider_crossings;
 pub use predicates::{orient2d, orient3d};
 pub use triangle::{segment_intersects_triangle, triangles_intersect};
 

@@ -122,6 +122,13 @@ impl MeshShape {
         }
     }
 
+    /// Whether the segment ab (collider frame) meets the surface.
+    pub fn segment_meets_surface(&self, a: Vec3, b: Vec3) -> bool {
+        let d = b - a;
+        let len = d.length();
+        len > 0.0 && parry3d::query::RayCast::intersects_local_ray(&self.mesh, &parry3d::query::Ray::new(a, d / len), len)
+    }
+
     /// Closest surface point, outward normal and inside test (collider frame).
     pub fn project(&self, p: Vec3) -> Projection {
         let (proj, (tri, location)) = self.mesh.project_local_point_and_get_location(p, false);
