@@ -5,7 +5,9 @@ release mode first.
 1. Scene 1 of the peer benchmarks at 128² (1/12000 s steps), written to PLY
    frames: `drape run` against drape.run on the same TOML file, alternated,
    medians of --repeat runs.
-2. 64 small scenes (a 16² square in wind onto a sphere, 2 s each): serial in
+2. Two simulations stepped in two Python threads (the GIL released)
+   against one after the other.
+3. 64 small scenes (a 16² square in wind onto a sphere, 2 s each): serial in
    one process, a process pool and Ray on all cores: scenes per minute; and
    Ray's overhead per task from 64 one-step tasks.
 """
@@ -70,6 +72,25 @@ def python_vs_cli(cli: str, n: int, frames: int, repeat: int, threads: int, work
     print(f"  drape.run (Python): {p:.3f} s  ({steps * n * n / p:.3g} vertex-steps/s)   Python / CLI = {p / c:.3f}; same files: {same}")
 
 
+def two_threads(n: int, steps: int) -> None:
+    """Two simulations stepped in two Python threads against one after the other."""
+    import threading
+    sims = [scene1(n).build(threads=1) for _ in range(4)]
+    t = time.perf_counter()
+    for s in sims[:2]:
+        s.step(steps)
+    serial = time.perf_counter() - t
+    workers = [threading.Thread(target=s.step, args=(steps,)) for s in sims[2:]]
+    t = time.perf_counter()
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join()
+    parallel = time.perf_counter() - t
+    print(f"two scene-1 simulations at {n}², {steps} steps each, 1 solver thread each:")
+    print(f"  one after the other {serial:.2f} s; in two Python threads {parallel:.2f} s: {serial / parallel:.2f}x")
+
+
 def batches(count: int, work: Path) -> None:
     variants = [{"cloth[0].mass": 0.1 + 0.005 * i} for i in range(count)]
     t = time.perf_counter()
@@ -108,6 +129,7 @@ def main() -> None:
     args = a.parse_args()
     with tempfile.TemporaryDirectory() as d:
         python_vs_cli(args.cli, args.n, args.frames, args.repeat, args.threads, Path(d))
+        two_threads(64, 4000)
         batches(args.scenes, Path(d))
 
 
