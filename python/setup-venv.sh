@@ -5,8 +5,10 @@
 set -euo pipefail
 venv="$1"
 mkdir -p "$(dirname "$venv")"
-exec 9>"$venv.lock"
-flock 9
+if command -v flock >/dev/null; then
+  exec 9>"$venv.lock"
+  flock 9
+fi
 if [ ! -x "$venv/bin/maturin" ] || ! "$venv/bin/python" -c "import numpy, pytest, ray, tqdm" 2>/dev/null; then
   python3 -m venv "$venv"
   "$venv/bin/pip" install --quiet --disable-pip-version-check "maturin>=1.9,<2" numpy pytest tqdm "ray>=2.9"

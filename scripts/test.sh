@@ -14,8 +14,10 @@ cargo test --workspace
 bash python/setup-venv.sh target/pyenv
 PYO3_BUILD_EXTENSION_MODULE=1 PYO3_PYTHON="$PWD/target/pyenv/bin/python" cargo build --quiet --profile test -p drape-py
 rm -rf target/pypkg && mkdir -p target/pypkg
-cp -r python/drape target/pypkg/
+mkdir target/pypkg/drape
+# The package's own files only: not an extension a maturin build left there.
+cp python/drape/*.py python/drape/*.pyi python/drape/py.typed target/pypkg/drape/
 cp target/debug/lib_drape.so target/pypkg/drape/_drape.abi3.so
 # The package's metadata must still make a source distribution.
-(cd python && ../target/pyenv/bin/maturin sdist --out ../target/pypkg/sdist >/dev/null 2>&1)
+(cd python && ../target/pyenv/bin/maturin sdist --out ../target/pypkg/sdist > ../target/pypkg/sdist.log 2>&1) || { cat target/pypkg/sdist.log; exit 1; }
 PYTHONPATH="$PWD/target/pypkg" target/pyenv/bin/python -m pytest -q -p no:cacheprovider python/tests

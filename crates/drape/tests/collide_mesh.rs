@@ -107,6 +107,29 @@ fn a_cube_mesh_agrees_with_the_box_primitive() {
             assert_eq!(m.inside, b.inside, "{x}");
         }
     }
+    // The contact grid at sharp edges and corners, where the feature's
+    // pseudo-normal alone decides the side: points hugging the surface,
+    // within its reach, against the box primitive.
+    let reach = 0.02 * (2.0 * h).length();
+    let mut near = 0;
+    for _ in 0..20000 {
+        let x = rng.in_box(h + Vec3::splat(reach));
+        let b = Shape::Box { half_extents: h }.project_local(x);
+        let Some(m) = mesh.contact(x, reach) else {
+            assert!(b.distance > reach - 1e-5, "{x}: culled at {}", b.distance);
+            continue;
+        };
+        assert!((m.distance - b.distance).abs() < 1e-5, "{x}: grid {m:?} box {b:?}");
+        if b.distance.abs() > 1e-5 {
+            assert_eq!(m.inside, b.inside, "{x}: grid {m:?} box {b:?}");
+        }
+        // (Closer in, the offset's direction is rounding-level noise.)
+        if b.distance.abs() > 1e-3 {
+            assert!((m.normal - b.normal).length() < 1e-3, "{x}: grid {m:?} box {b:?}");
+        }
+        near += (b.distance.abs() < reach) as u32;
+    }
+    assert!(near > 1000, "{near} points near the surface");
 }
 
 #[test]

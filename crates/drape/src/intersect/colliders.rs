@@ -6,9 +6,9 @@
 //! An edge crosses when some point of it lies inside a collider deeper than
 //! 1 % of the edge's length (a chord between two vertices resting on a
 //! curved surface dips in by less than that unless the surface's radius is
-//! under about 12 edges). Convex primitives are searched along the edge
-//! (their signed distance is convex along a line); meshes are tested at the
-//! ends and for a segment that meets the surface between two ends outside.
+//! under about 12 edges), so colliders thinner than that are not seen.
+//! Convex primitives are searched along the edge (their signed distance is
+//! convex along a line); meshes are sampled along it (see [`MESH_SAMPLES`]).
 
 use crate::collide::{Collider, Shape};
 use crate::model::Model;
@@ -17,6 +17,10 @@ use glam::Vec3;
 
 /// How deep a point of an edge must be, as a fraction of the edge's length.
 const DEPTH: f32 = 0.01;
+/// Points tested along an edge against a mesh, besides the ends: a part of
+/// the mesh thinner than an eighth of the edge can be missed when an end
+/// rests on the surface.
+const MESH_SAMPLES: usize = 8;
 /// Edges per parallel work item.
 const CHUNK: usize = 2048;
 
@@ -59,10 +63,18 @@ pub(crate) fn edge_enters(c: &Collider, a: Vec3, b: Vec3) -> bool {
     }
     let inside = |p: Vec3| shape.project_local(p).distance < -depth;
     match shape {
+        // Not convex: the ends, evenly spaced points, and the middle of the
+        // stretch between where rays from either end first meet the surface.
         Shape::Mesh(m) => {
-            let (da, db) = (shape.project_local(a).distance, shape.project_local(b).distance);
-            da < -depth || db < -depth || (da > depth && db > depth && m.segment_meets_surface(a, b))
+            let at = |s: f32| a + (b - a) * s;
+            let mut points: Vec<Vec3> = (0..=MESH_SAMPLES).map(|k| at(k as f32 / MESH_SAMPLES as f32)).collect();
+            if let (Some(s), Some(u)) = (m.segment_hit(a, b), m.segment_hit(b, a)) {
+                points.push(at(0.5 * (s + 1.0 - u)));
+            }
+            points.into_iter().any(inside)
         }
+        // Linear along the segment: the deepest point is an end.
+        Shape::Plane => inside(a) || inside(b),
         _ => {
             if inside(a) || inside(b) {
                 return true;

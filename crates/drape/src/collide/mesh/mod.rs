@@ -32,8 +32,9 @@ pub struct MeshShape {
     /// directly; farther points are first tested with a ray (2 % of the
     /// bounding box's diagonal).
     reach: f32,
-    /// Contact queries near the surface, for margins within its reach.
-    grid: SurfaceGrid,
+    /// Contact queries near the surface, for margins within its reach
+    /// (`None` for a mesh too fine for one).
+    grid: Option<SurfaceGrid>,
 }
 
 impl std::fmt::Debug for MeshShape {
@@ -106,8 +107,8 @@ impl MeshShape {
         if p.cmplt(self.min - m).any() || p.cmpgt(self.max + m).any() {
             return None;
         }
-        if margin <= self.grid.reach {
-            return match self.grid.near(&self.mesh, p, margin) {
+        if let Some(grid) = self.grid.as_ref().filter(|g| margin <= g.reach) {
+            return match grid.near(&self.mesh, p, margin) {
                 Near::Closest { point, pseudo_normal } => Some(self.projection(p, point, (p - point).dot(pseudo_normal) < 0.0, || pseudo_normal)),
                 Near::FarOutside => None,
                 Near::FarInside => Some(self.project(p)),
@@ -122,11 +123,13 @@ impl MeshShape {
         }
     }
 
-    /// Whether the segment ab (collider frame) meets the surface.
-    pub fn segment_meets_surface(&self, a: Vec3, b: Vec3) -> bool {
+    /// Where the segment from a to b (collider frame) first meets the
+    /// surface, as a fraction of the way from a; `None` if it does not.
+    pub fn segment_hit(&self, a: Vec3, b: Vec3) -> Option<f32> {
         let d = b - a;
         let len = d.length();
-        len > 0.0 && parry3d::query::RayCast::intersects_local_ray(&self.mesh, &parry3d::query::Ray::new(a, d / len), len)
+        let hit = parry3d::query::RayCast::cast_local_ray(&self.mesh, &parry3d::query::Ray::new(a, d / len.max(f32::MIN_POSITIVE)), len, false)?;
+        (len > 0.0).then_some(hit / len)
     }
 
     /// Closest surface point, outward normal and inside test (collider frame).

@@ -11,6 +11,10 @@ use parry3d::shape::TriMesh;
 /// Cells at most: a grid finer than this would cost more memory than the
 /// tree walks it saves.
 const MAX_CELLS: usize = 1 << 22;
+/// Cell–triangle entries at most (a fine mesh in a grid made coarse by
+/// MAX_CELLS lists many triangles per cell): past it the mesh keeps its
+/// tree walk only.
+const MAX_ENTRIES: usize = 1 << 23;
 
 /// Which feature of a triangle a closest point lies on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -62,8 +66,8 @@ pub(super) struct SurfaceGrid {
 
 impl SurfaceGrid {
     /// The grid of a closed, outward-wound mesh, for points within `reach`
-    /// [m] of its surface.
-    pub fn new(mesh: &TriMesh, reach: f32) -> SurfaceGrid {
+    /// [m] of its surface; `None` when it would hold too many entries.
+    pub fn new(mesh: &TriMesh, reach: f32) -> Option<SurfaceGrid> {
         let (pos, tris) = (mesh.vertices(), mesh.indices());
         let (lo, hi) = pos.iter().fold((Vec3::INFINITY, Vec3::NEG_INFINITY), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
         // Four cells of padding on every side: the boundary cells, farther
@@ -98,6 +102,9 @@ impl SurfaceGrid {
                     }
                 }
             }
+            if pairs.len() > MAX_ENTRIES {
+                return None;
+            }
         }
         pairs.sort_unstable();
         let cells = dims.iter().product::<usize>();
@@ -129,7 +136,7 @@ impl SurfaceGrid {
                 None => (within, regions[c]),
             })
             .unzip();
-        grid
+        Some(grid)
     }
 
     fn centre(&self, cell: usize) -> Vec3 {
