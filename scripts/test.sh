@@ -8,8 +8,8 @@ cargo test --workspace
 
 # The Python package, as maturin would lay it out, in target/pypkg: its
 # Python files and the extension built with the test profile, so that it
-# reuses what `cargo test` just compiled (maturin's own build would compile
-# every dependency again). Its tools come from a virtual environment,
+# reuses what it can of what `cargo test` just compiled (maturin's own dev
+# build compiled every dependency again). Its tools come from a virtual environment,
 # target/pyenv, made on first use.
 bash python/setup-venv.sh target/pyenv
 PYO3_BUILD_EXTENSION_MODULE=1 PYO3_PYTHON="$PWD/target/pyenv/bin/python" cargo build --quiet --profile test -p drape-py
