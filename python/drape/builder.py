@@ -124,6 +124,18 @@ class SceneBuilder:
             max_iterations=max_iterations, iterations=iterations, velocity=velocity, restitution=restitution)
         return self
 
+    def contact(self, *, mode: Optional[str] = "guaranteed", thickness: Optional[float] = None,
+                friction: Optional[float] = None, max_rounds: Optional[int] = None,
+                iterations: Optional[int] = None) -> "SceneBuilder":
+        """[contact]: mode (easy | guaranteed; "guaranteed" here, since calling this asks for
+        it, while a scene without the section is "easy"), thickness [m] kept between layers
+        and outside colliders (default 1 mm), friction between layers (default 0.3),
+        max_rounds of the fail-safe (default 8) and iterations of the proximity response
+        (default 4)."""
+        self.document["contact"] = _fields(mode=mode, thickness=thickness, friction=friction,
+                                           max_rounds=max_rounds, iterations=iterations)
+        return self
+
     def output(self, *, format: Optional[str] = None, dir: Optional[str] = None) -> "SceneBuilder":
         """[output]: format (obj | ply | glb) and dir (the CLI's, when scene_text is saved as a file;
         from Python, record() and drape.run take the folder)."""

@@ -102,3 +102,26 @@ def test_override_paths_take_one_index_per_list(square_toml):
         drape.load_scene(square_toml, overrides={"cloth[0][1].mass": 0.3})
     sim = drape.load_scene(square_toml, overrides={"collider[0].pose.translation": [0.0, 0.2, 0.0], "forces.wind": None})
     assert "wind" not in sim.scene_text and "0.2" in sim.scene_text
+
+
+def test_guaranteed_contact_from_the_builder_keeps_the_cloth_off_the_sphere_and_reports_its_rounds():
+    b = square_builder(nx=10)
+    b.contact(thickness=0.002)
+    sim = b.build(threads=1)
+    touched = 0
+    for _ in range(12):
+        sim.frame()
+        stats = sim.stats
+        assert stats["contact_rounds"] >= 1 and stats["contact_unsaved"] == 0
+        touched = max(touched, stats["contacts"] + stats["contact_triangles_pushed"])
+        r = np.linalg.norm(sim.positions - np.array([0.0, 0.4, 0.0], dtype=np.float32), axis=1)
+        assert (r > 0.3).all(), "no vertex inside the sphere"
+    assert touched > 0, "the cloth reached the sphere"
+    assert "[contact]" in sim.scene_text
+
+
+def test_guaranteed_contact_refuses_a_thickness_the_cloth_cannot_hold():
+    b = square_builder(nx=10)
+    b.contact(thickness=0.5)
+    with pytest.raises(ValueError, match=r"contact\.thickness: expected at most"):
+        b.build()

@@ -34,6 +34,7 @@ pub fn print(p: &RunProfile) {
         (fused, s.forces_and_integration),
         ("object collisions (separate pass)", s.object_collisions),
         ("marbles (neighbour search + response)", s.marbles),
+        ("guaranteed contact (proximity + fail-safe)", s.guaranteed_contact),
         ("blow-up guard", s.guard),
         ("output (writing frames)", p.output),
         ("statistics and film", p.other),

@@ -13,6 +13,7 @@ pub struct RunStats {
     pub profile: Option<crate::profile_report::RunProfile>,
     colliders: bool,
     marbles: bool,
+    guaranteed: bool,
     intersections: bool,
     pub steps: u64,
     /// Largest structural strain of any frame (dimensionless).
@@ -27,6 +28,10 @@ pub struct RunStats {
     max_marble_pairs: u32,
     /// Overlapping pairs left after the last step.
     last_remaining_pairs: u32,
+    /// Guaranteed contact over the frames this run simulated (a checkpoint
+    /// does not keep them): the most of each per step, and every condition
+    /// it could not meet.
+    guaranteed_stats: drape::contact::GuaranteeStats,
     /// Self-intersecting triangle pairs: at the last frame, the most and where.
     last_intersections: usize,
     max_intersections: (usize, u64),
@@ -51,6 +56,7 @@ impl RunStats {
             profile: None,
             colliders: !model.colliders().is_empty(),
             marbles: model.self_collision().is_some(),
+            guaranteed: model.contact().is_some(),
             intersections: check_intersections,
             max_strain: state.max_strain(model),
             ..RunStats::default()
@@ -120,6 +126,11 @@ impl RunStats {
             self.last_remaining_pairs = m.remaining_pairs;
             parts.push(format!("marble overlaps {} (moved {}, left {})", m.overlapping_pairs, m.moved, m.remaining_pairs));
         }
+        if self.guaranteed {
+            let g = &r.guaranteed;
+            self.guaranteed_stats.merge(g);
+            parts.push(format!("pushed: layer pairs {} triangles {}  rounds {}  cut short {}  unsaved {}", g.pushed_pairs, g.pushed_triangles, g.rounds, g.limited, g.unsaved));
+        }
         if self.intersections {
             let n = drape::intersect::count_self_intersections(&state.positions, &model.triangles());
             self.last_intersections = n;
@@ -171,6 +182,18 @@ impl RunStats {
             out.push(format!(
                 "marbles: at most {} overlapping pairs found in a step, {} left after the last step",
                 self.max_marble_pairs, self.last_remaining_pairs
+            ));
+        }
+        if self.guaranteed {
+            let g = &self.guaranteed_stats;
+            let first = match g.first_unsaved {
+                Some((v, u32::MAX)) => format!(" (the first: vertex {v} and a collider)"),
+                Some((a, b)) => format!(" (the first: vertices {a} and {b})"),
+                None => String::new(),
+            };
+            out.push(format!(
+                "guaranteed contact: at most {} layer pairs and {} triangles off colliders pushed apart in a step, at most {} rounds, at most {} vertices cut short; {} conditions a pinned or held vertex or a moving collider broke{first}",
+                g.pushed_pairs, g.pushed_triangles, g.rounds, g.limited, g.unsaved
             ));
         }
         if self.intersections {

@@ -39,6 +39,13 @@ pub const BUILTINS: &[Builtin] = &[
     Builtin { name: "mesh-drape", text: include_str!("../../../scenes/mesh-drape.toml"), files: &[("meshes/torus.obj", include_str!("../../../scenes/meshes/torus.obj"))] },
     scene!("pinned-middle"),
     scene!("pinned-middle-no-self"),
+    scene!("twist"),
+    scene!("twist-one-end"),
+    scene!("thin-board"),
+    scene!("thin-rod"),
+    scene!("stack"),
+    scene!("pinned-middle-guaranteed"),
+    Builtin { name: "ring-pull", text: include_str!("../../../scenes/ring-pull.toml"), files: &[("meshes/torus.obj", include_str!("../../../scenes/meshes/torus.obj"))] },
 ];
 
 pub fn find(name: &str) -> Option<&'static Builtin> {

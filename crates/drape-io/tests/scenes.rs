@@ -48,6 +48,12 @@ fn check_step(name: &str, model: &Model, state: &State, report: &StepReport) {
             assert!(model.is_pinned(i) || depth <= DEPTH, "{name}: vertex {i} is {depth} m inside collider {c} at t = {}", state.time);
         }
     }
+    if model.contact().is_some() {
+        let crossings = drape::intersect::count_collider_crossings(model, &state.positions, state.time);
+        let pairs = drape::intersect::count_self_intersections(&state.positions, model.triangles());
+        assert_eq!((crossings, pairs), (0, 0), "{name}: edges inside colliders and crossing triangle pairs at t = {} ({:?})", state.time, report.guaranteed);
+        assert_eq!(report.guaranteed.unsaved, 0, "{name}: unsaved conditions at t = {} ({:?})", state.time, report.guaranteed);
+    }
     if let Some(MarbleResponse::BackUp { .. }) = model.self_collision().as_ref().map(|s| s.response) {
         assert_eq!(report.marbles.remaining_pairs, 0, "{name}: overlapping marbles left at t = {}", state.time);
     }
@@ -81,7 +87,14 @@ fn every_scene_runs_with_its_invariants() {
     for path in scene_files() {
         let scene = load_scene_file(&path).unwrap_or_else(|e| panic!("{e}"));
         assert!(!scene.description.is_empty(), "{}: a description for `drape scenes`", path.display());
-        let frames = 6.min(scene.timing.frames);
+        // Guaranteed-contact scenes are checked for crossings after every
+        // step: a frame or two of them (one of the 128² cloth).
+        let budget = match (scene.model.contact().is_some(), scene.model.vertex_count() > 10_000) {
+            (false, _) => u32::MAX,
+            (true, false) => 160,
+            (true, true) => 8,
+        };
+        let frames = 6.min(scene.timing.frames).min((budget / scene.timing.substeps).max(1));
         let (state, _) = run(&scene, frames);
         let expected_time = frames as f64 * scene.timing.substeps as f64 * scene.timing.clock().step_dt() as f64;
         assert!((state.time - expected_time).abs() < 1e-6 * expected_time.max(1.0), "{}: time {}", scene.name, state.time);
@@ -220,4 +233,46 @@ fn pinned_middle_folds_without_passing_through_itself_and_no_self_does_not() {
     println!("pinned-middle at 3 s: {ca} intersecting triangle pairs with marbles, {cb} without");
     assert_eq!(ca, 0);
     assert!(cb > 0);
+}
+
+/// The stress scenes of guaranteed contact: `run` checks after every step
+/// that no cloth edge is inside a collider, no two cloth triangles that share
+/// no vertex intersect and no condition went unmet; each then does what its
+/// description says.
+#[test]
+fn thin_board_catches_a_cloth_thrown_at_it() {
+    let scene = load("thin-board");
+    let (state, report) = run(&scene, 2);
+    // Well inside the board: the 10 cm flaps beyond its edges hang and swing under it.
+    let over = |p: &&Vec3| p.x.abs() < 0.15 && p.z.abs() < 0.15;
+    let above = state.positions.iter().filter(over).filter(|p| p.y > 0.001).count();
+    let below = state.positions.iter().filter(over).filter(|p| p.y < -0.001).count();
+    assert!(above > 100 && below == 0, "{above} vertices over the middle of the board, {below} under it");
+    assert!(report.guaranteed.pushed_triangles > 0, "{:?}", report.guaranteed);
+}
+
+#[test]
+fn thin_rod_holds_the_cloth_up() {
+    // Released 1.5 cm above the rod instead of 5 cm, to reach it sooner.
+    let scene = load_edited("thin-rod", |t| t.replace("origin = [-0.5, 0.05, 0.5]", "origin = [-0.5, 0.015, 0.5]"));
+    let (state, report) = run(&scene, 3);
+    let on_rod = state.positions.iter().filter(|p| p.z.abs() < 0.02 && p.y > 0.0).count();
+    assert!(on_rod >= 16, "{on_rod} vertices rest over the rod");
+    assert!(state.positions.iter().any(|p| p.y < -0.01), "the sides fall past it");
+    assert!(report.guaranteed.pushed_triangles > 0, "{:?}", report.guaranteed);
+}
+
+#[test]
+fn ring_pull_squeezes_the_cloth_through_the_ring() {
+    // Coarser, pulled from the start, twice as fast, from closer below the ring.
+    let scene = load_edited("ring-pull", |t| {
+        t.replace("origin = [-0.3, -0.35, 0.3]", "origin = [-0.3, -0.16, 0.3]")
+            .replace("nx = 25, ny = 25", "nx = 13, ny = 13")
+            .replace("grid = [[12, 12]]", "grid = [[6, 6]]")
+            .replace("{ time = 0.2 }, { time = 1.2, translation = [0.0, 1.0, 0.0] }", "{ time = 0.0 }, { time = 0.5, translation = [0.0, 1.0, 0.0] }")
+    });
+    let (state, report) = run(&scene, 7);
+    let through = state.positions.iter().filter(|p| p.y > 0.12).count();
+    assert!(through > 20, "{through} vertices pulled through the ring");
+    assert!(report.guaranteed.pushed_triangles > 0 || report.contacts.contacts > 0, "it touched the ring: {report:?}");
 }

@@ -215,6 +215,11 @@ impl Simulation {
         d.set_item("still_inside", r.contacts.still_inside)?;
         d.set_item("marble_pairs", r.marbles.overlapping_pairs)?;
         d.set_item("marble_pairs_left", r.marbles.most_remaining_pairs)?;
+        d.set_item("contact_pairs_pushed", r.guaranteed.pushed_pairs)?;
+        d.set_item("contact_triangles_pushed", r.guaranteed.pushed_triangles)?;
+        d.set_item("contact_rounds", r.guaranteed.rounds)?;
+        d.set_item("contact_cut_short", r.guaranteed.limited)?;
+        d.set_item("contact_unsaved", r.guaranteed.unsaved)?;
         d.set_item("solve_steps", r.solve.steps)?;
         d.set_item("solve_iterations", r.solve.iterations)?;
         d.set_item("solve_max_residual", r.solve.max_residual)?;

@@ -24,6 +24,9 @@ pub enum ModelError {
     /// A collider is unusable (open mesh, negative size...).
     #[error("{field}: {message}")]
     InvalidCollider { field: String, message: String },
+    /// Guaranteed contact cannot start from this state (it already intersects).
+    #[error("{field}: {message}")]
+    InvalidContact { field: String, message: String },
 }
 
 impl ModelError {
@@ -32,6 +35,9 @@ impl ModelError {
     }
     pub(crate) fn mesh(field: impl Into<String>, message: impl Into<String>) -> Self {
         ModelError::InvalidMesh { field: field.into(), message: message.into() }
+    }
+    pub(crate) fn contact(message: impl Into<String>) -> Self {
+        ModelError::InvalidContact { field: "contact".into(), message: message.into() }
     }
     pub(crate) fn pin(field: impl Into<String>, message: impl Into<String>) -> Self {
         ModelError::InvalidPin { field: field.into(), message: message.into() }
@@ -42,7 +48,8 @@ impl ModelError {
             ModelError::InvalidParameter { field, .. }
             | ModelError::InvalidMesh { field, .. }
             | ModelError::InvalidPin { field, .. }
-            | ModelError::InvalidCollider { field, .. } => field,
+            | ModelError::InvalidCollider { field, .. }
+            | ModelError::InvalidContact { field, .. } => field,
         }
     }
 }

@@ -34,7 +34,7 @@ pub(crate) struct StepDone<'a> {
     pub start: &'a [Vec3],
     /// The checks its stepper made on the way, if it made them.
     pub checked: Option<Checked>,
-    /// Vertices were moved after the stepper (by the marbles).
+    /// Vertices were moved after the stepper (by the marbles or guaranteed contact).
     pub moved: bool,
     /// It was due to check the springs ([`Guard::stretch_due`]).
     pub stretch_due: bool,

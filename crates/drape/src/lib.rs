@@ -30,6 +30,7 @@ mod topology;
 
 // Descriptions, built once, and what changes.
 pub mod collide;
+pub mod contact;
 pub mod control;
 pub mod error;
 pub mod model;

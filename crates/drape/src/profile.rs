@@ -28,6 +28,8 @@ pub struct Profile {
     pub object_collisions: Duration,
     /// Cloth–cloth marbles: neighbour search and response.
     pub marbles: Duration,
+    /// Guaranteed contact: proximity response and the fail-safe's rounds.
+    pub guaranteed_contact: Duration,
     /// The blow-up guard's own passes (most checks ride along in the fused step).
     pub guard: Duration,
     /// The integrator resolved the cloth–object contacts in its own pass
@@ -38,7 +40,7 @@ pub struct Profile {
 impl Profile {
     /// The sum of the phases.
     pub fn total(&self) -> Duration {
-        self.setup + self.forces_and_integration + self.object_collisions + self.marbles + self.guard
+        self.setup + self.forces_and_integration + self.object_collisions + self.marbles + self.guaranteed_contact + self.guard
     }
 }
 

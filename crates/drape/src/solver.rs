@@ -8,6 +8,7 @@
 
 use crate::clock::Clock;
 use crate::collide::{self, ContactQuery, ContactStats};
+use crate::contact::{self, GuaranteeStats};
 use crate::control::Control;
 use crate::error::{StepError, ThreadsError};
 use crate::guard::{Guard, StepDone};
@@ -46,6 +47,8 @@ impl Default for SolverSettings {
 pub struct StepReport {
     pub contacts: ContactStats,
     pub marbles: MarbleStats,
+    /// Guaranteed contact, when the model asks for it.
+    pub guaranteed: GuaranteeStats,
     /// The implicit integrators' linear solves.
     pub solve: SolveStats,
 }
@@ -55,6 +58,7 @@ impl StepReport {
     pub fn merge(&mut self, later: &StepReport) {
         self.contacts.merge(&later.contacts);
         self.marbles.merge(&later.marbles);
+        self.guaranteed.merge(&later.guaranteed);
         self.solve.merge(&later.solve);
     }
 }
@@ -73,6 +77,7 @@ pub struct Solver {
     /// The model's inverse masses with the held vertices' set to 0, when the control holds some.
     held_inv_mass: Vec<f32>,
     marbles: self_collision::Workspace,
+    guaranteed: contact::Workspace,
     pool: Pool,
     /// Phase times, when profiling is on.
     profile: Option<Profile>,
@@ -89,6 +94,7 @@ impl Solver {
             kinematic: Vec::new(),
             held_inv_mass: Vec::new(),
             marbles: self_collision::Workspace::default(),
+            guaranteed: contact::Workspace::default(),
             pool: Pool::default(),
             profile: None,
         }
@@ -236,10 +242,17 @@ impl Solver {
                 laps.lap(&mut profile.object_collisions);
             }
         }
+        let mut moved = report.marbles.moved > 0;
+        if let Some(settings) = model.contact() {
+            report.guaranteed = contact::respond(model, settings, contacts.as_ref(), inv_mass, &self.start, dt, state, &mut self.guaranteed);
+            let g = &report.guaranteed;
+            moved |= g.pushed_pairs > 0 || g.pushed_triangles > 0 || g.limited > 0;
+            laps.lap(&mut profile.guaranteed_contact);
+        }
         state.time = t1;
         let step = state.step;
         state.step += 1;
-        let done = StepDone { start: &self.start, checked: advanced.checked, moved: report.marbles.moved > 0, stretch_due, step, t0 };
+        let done = StepDone { start: &self.start, checked: advanced.checked, moved, stretch_due, step, t0 };
         let guarded = self.guard.after_step(self.stepper.layout(), model, state, &done);
         laps.lap(&mut profile.guard);
         if profiling {

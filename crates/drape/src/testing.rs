@@ -37,6 +37,7 @@ pub fn spring_pair_in(k: f32, c: f32, m1: f32, m2: f32, rest: f32, stretch: f32,
         cloths: vec![ClothInfo { name: "pair".into(), vertices: 0..2, triangles: 0..0, springs: 0..1, grid: None, area: 0.0, mass: m1 + m2 }],
         colliders: vec![],
         self_collision: None,
+        contact: None,
     }
 }
 

@@ -107,6 +107,7 @@ pub fn convert(file: &SceneFile, files: &dyn SceneFiles) -> Result<Converted, Fa
         builder = builder.collider(super::collider::collider(c, i, files, &mut warnings)?);
     }
     builder = builder.self_collision(super::self_collision::settings(file.self_collision.as_ref())?);
+    builder = builder.contact(super::contact::settings(file.contact.as_ref())?);
     Ok(Converted { builder, solver, timing, size, warnings })
 }
 

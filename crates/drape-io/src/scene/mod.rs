@@ -12,6 +12,7 @@ mod document;
 mod files;
 mod schema;
 mod self_collision;
+mod contact;
 
 pub use camera::SceneCamera;
 pub use convert::{SceneSize, Timing};
@@ -193,7 +194,10 @@ fn plain_types(message: &str) -> String {
 fn model_error_message(e: &ModelError) -> String {
     match e {
         ModelError::InvalidParameter { expected, got, .. } => format!("expected {expected}, got {got}"),
-        ModelError::InvalidMesh { message, .. } | ModelError::InvalidPin { message, .. } | ModelError::InvalidCollider { message, .. } => {
+        ModelError::InvalidMesh { message, .. }
+        | ModelError::InvalidPin { message, .. }
+        | ModelError::InvalidCollider { message, .. }
+        | ModelError::InvalidContact { message, .. } => {
             message.clone()
         }
     }

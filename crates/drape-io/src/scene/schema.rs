@@ -23,6 +23,7 @@ pub struct SceneFile {
     #[serde(default)]
     pub collider: Vec<ColliderSection>,
     pub self_collision: Option<SelfCollisionSection>,
+    pub contact: Option<ContactSection>,
     #[serde(default)]
     pub output: OutputSection,
     /// Where pictures are taken from (optional).
@@ -249,6 +250,22 @@ pub struct PoseKeyframeSection {
     pub translation: Option<V3>,
     /// Rotation vector in degrees.
     pub rotation: Option<V3>,
+}
+
+/// How contact is handled (`[contact]`).
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactSection {
+    /// easy (the notes' model, default) | guaranteed.
+    pub mode: Option<String>,
+    /// Gap kept between layers and outside colliders [m] (default 1 mm).
+    pub thickness: Option<f32>,
+    /// Coulomb coefficient between cloth layers (default 0.3).
+    pub friction: Option<f32>,
+    /// Most rounds of the fail-safe per step (count, default 8).
+    pub max_rounds: Option<u32>,
+    /// Sweeps of the proximity response per step (count, default 4).
+    pub iterations: Option<u32>,
 }
 
 /// Marble cloth–cloth collisions (`[self_collision]`).

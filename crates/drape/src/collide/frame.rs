@@ -64,6 +64,11 @@ impl Frame {
         (self.unrotated && !self.moving).then_some(self.pos1)
     }
 
+    /// The poses at the start and the end of the step.
+    pub fn poses(&self) -> (Pose, Pose) {
+        (Pose::new(self.pos0, self.rot0), Pose::new(self.pos1, self.rot1))
+    }
+
     /// World point → collider frame at the end of the step.
     #[inline]
     pub fn local(&self, x: Vec3) -> Vec3 {

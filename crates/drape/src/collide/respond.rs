@@ -7,6 +7,7 @@ use super::ContactStats;
 use super::block_response::{BlockCollider, BlockShape};
 use super::collider::Collider;
 use super::frame::Frame;
+use super::pose::Pose;
 use super::response::Response;
 use super::shape::{Projection, Shape};
 use crate::control::Control;
@@ -23,8 +24,12 @@ const STACK_FRAMES: usize = 16;
 #[derive(Debug, Clone, Copy)]
 struct Active<'m> {
     collider: &'m Collider,
+    /// Its index in the model's colliders.
+    index: usize,
     frame: Frame,
     response: Response,
+    /// The collider's thickness, or the guaranteed contact's if larger [m].
+    thickness: f32,
 }
 
 /// The cloth–object collisions of one step, as the integrators see them: the
@@ -86,6 +91,8 @@ impl<'m> ContactQuery<'m> {
     /// The model's colliders between `t0` and `t1` [s] as `control` leaves
     /// them, with `passes` response sweeps per vertex; `None` when none is in force.
     pub fn new(model: &'m Model, control: &Control, t0: f64, t1: f64, passes: u32) -> Option<ContactQuery<'m>> {
+        // Guaranteed contact keeps the cloth at least its thickness outside every collider.
+        let floor = model.contact().map_or(0.0, |g| g.thickness);
         let active = model.colliders.iter().enumerate().filter_map(|(i, c)| {
             let ctl = control.collider(i);
             let frame = match ctl.poses {
@@ -93,7 +100,7 @@ impl<'m> ContactQuery<'m> {
                 None => Frame::new(c, t0, t1),
             };
             let response = control.response.and_then(|r| r.validated("response").ok()).unwrap_or(c.response());
-            ctl.enabled.then_some(Active { collider: c, frame, response })
+            ctl.enabled.then_some(Active { collider: c, index: i, frame, response, thickness: c.thickness().max(floor) })
         });
         let mut q = ContactQuery { stack: [None; STACK_FRAMES], heap: Vec::new(), len: 0, bounds: [Bound::Ball(Vec3::ZERO, 0.0); STACK_FRAMES], passes: passes.max(1), blocks: [None; STACK_FRAMES] };
         for a in active {
@@ -113,10 +120,10 @@ impl<'m> ContactQuery<'m> {
         for (k, a) in q.stack.iter().flatten().enumerate() {
             let (c, f) = (a.collider, &a.frame);
             q.bounds[k] = match c.shape().bounding_ball() {
-                Some((centre, r)) => Bound::Ball(f.world(centre), (r + c.thickness()).powi(2)),
+                Some((centre, r)) => Bound::Ball(f.world(centre), (r + a.thickness).powi(2)),
                 None => {
                     let n = f.rotate(Vec3::Y);
-                    Bound::Below(n, n.dot(f.world(Vec3::ZERO)) + c.thickness() + PLANE_MARGIN)
+                    Bound::Below(n, n.dot(f.world(Vec3::ZERO)) + a.thickness + PLANE_MARGIN)
                 }
             };
             let shape = match c.shape() {
@@ -125,10 +132,20 @@ impl<'m> ContactQuery<'m> {
                 _ => None,
             };
             if let (Some(shape), Some(origin)) = (shape, f.fixed_translation()) {
-                q.blocks[k] = Some(BlockCollider { origin: origin.to_array(), shape, thickness: c.thickness(), response: a.response });
+                q.blocks[k] = Some(BlockCollider { origin: origin.to_array(), shape, thickness: a.thickness, response: a.response });
             }
         }
         Some(q)
+    }
+
+    /// Each collider in force: its index in the model, its poses at the
+    /// start and the end of the step, and its response.
+    pub fn posed(&self) -> impl Iterator<Item = (usize, &'m Collider, Pose, Pose, Response)> + '_ {
+        let on_stack = if self.heap.is_empty() { self.len } else { 0 };
+        self.heap.iter().chain(self.stack.iter().flatten().take(on_stack)).map(|a| {
+            let (from, to) = a.frame.poses();
+            (a.index, a.collider, from, to, a.response)
+        })
     }
 
     fn active(&self) -> &[Option<Active<'m>>] {
@@ -229,12 +246,12 @@ impl ContactQuery<'_> {
         for a in self.heap.iter().chain(self.stack.iter().flatten().take(on_stack)) {
             let (c, f) = (a.collider, &a.frame);
             let carried = f.carry(s);
-            let Some(proj) = c.shape().contact_local(f.local(carried), c.thickness() + margin) else { continue };
-            let gap = proj.distance - c.thickness();
+            let Some(proj) = c.shape().contact_local(f.local(carried), a.thickness + margin) else { continue };
+            let gap = proj.distance - a.thickness;
             if gap > margin || best.is_some_and(|(g, _)| g <= gap) {
                 continue;
             }
-            let (normal, surface) = surface(c, f, &proj);
+            let (normal, surface) = surface(a, &proj);
             best = Some((gap, Touch { normal, velocity: f.surface_velocity(surface), response: a.response }));
         }
         best.map(|(_, t)| t)
@@ -291,10 +308,9 @@ fn resolve_in<'a, 'm: 'a>(active: impl Iterator<Item = &'a Active<'m>> + Clone, 
     for pass in 0..passes {
         let mut hit = false;
         for a in active.clone() {
-            let (c, f) = (a.collider, &a.frame);
             // Once moved, rounding-level depths are not contacts any more.
             let threshold = if pass == 0 { 0.0 } else { rounding(*x) };
-            let Some((proj, depth)) = contact(c, f, *x, threshold) else { continue };
+            let Some((proj, depth)) = contact(a, *x, threshold) else { continue };
             hit = true;
             if pass == 0 {
                 touched = true;
@@ -309,7 +325,7 @@ fn resolve_in<'a, 'm: 'a>(active: impl Iterator<Item = &'a Active<'m>> + Clone, 
     }
     stats.contacts += touched as u32;
     let tolerance = rounding(*x);
-    if active.clone().any(|a| contact(a.collider, &a.frame, *x, tolerance).is_some()) {
+    if active.clone().any(|a| contact(a, *x, tolerance).is_some()) {
         stats.still_inside += 1;
     }
 }
@@ -318,9 +334,9 @@ fn resolve_in<'a, 'm: 'a>(active: impl Iterator<Item = &'a Active<'m>> + Clone, 
 /// deeper than `threshold` [m] inside the collider grown by its thickness at
 /// the end of the step.
 #[inline]
-fn contact(c: &Collider, f: &Frame, x: Vec3, threshold: f32) -> Option<(Projection, f32)> {
-    let th = c.thickness();
-    let proj = c.shape().contact_local(f.local(x), th - threshold)?;
+fn contact(a: &Active, x: Vec3, threshold: f32) -> Option<(Projection, f32)> {
+    let th = a.thickness;
+    let proj = a.collider.shape().contact_local(a.frame.local(x), th - threshold)?;
     let depth = th - proj.distance;
     (depth > threshold).then_some((proj, depth))
 }
@@ -336,19 +352,19 @@ fn rounding(x: Vec3) -> f32 {
 /// The world normal at a projection and the point of the grown surface
 /// there, a thickness out along it.
 #[inline]
-fn surface(c: &Collider, f: &Frame, proj: &Projection) -> (Vec3, Vec3) {
-    let n = f.rotate(proj.normal);
-    (n, f.world(proj.point) + n * c.thickness())
+fn surface(a: &Active, proj: &Projection) -> (Vec3, Vec3) {
+    let n = a.frame.rotate(proj.normal);
+    (n, a.frame.world(proj.point) + n * a.thickness)
 }
 
 /// Moves one vertex out of one collider with its response and sets its velocity.
 fn apply(a: &Active, proj: &Projection, s: Vec3, x: &mut Vec3, v: &mut Vec3) {
-    let (c, f, response) = (a.collider, &a.frame, a.response);
-    let (n, surface) = surface(c, f, proj);
+    let (f, response) = (&a.frame, a.response);
+    let (n, surface) = surface(a, proj);
     match response {
         Response::Stick => {
             let carried = f.carry(s);
-            let target = if contact(c, f, carried, rounding(carried)).is_some() { surface } else { carried };
+            let target = if contact(a, carried, rounding(carried)).is_some() { surface } else { carried };
             *x = target;
             *v = f.surface_velocity(target);
         }

@@ -7,6 +7,7 @@ use super::springs::Springs;
 use super::{ClothInfo, Model};
 use crate::collide::Collider;
 use crate::error::ModelError;
+use crate::contact::ContactSettings;
 use crate::self_collision::MarbleSettings;
 use crate::topology::{self, Csr, SpringKind};
 use glam::Vec3;
@@ -19,6 +20,7 @@ pub struct ModelBuilder {
     forces: ForceParams,
     colliders: Vec<Collider>,
     self_collision: Option<MarbleSettings>,
+    contact: Option<ContactSettings>,
 }
 
 impl ModelBuilder {
@@ -42,6 +44,12 @@ impl ModelBuilder {
         self
     }
 
+    /// Guaranteed contact instead of the easy model (`None`, the default).
+    pub fn contact(mut self, settings: Option<ContactSettings>) -> Self {
+        self.contact = settings;
+        self
+    }
+
     pub fn build(self) -> Result<Model, ModelError> {
         check_forces(&self.forces)?;
         if self.cloths.is_empty() {
@@ -61,6 +69,7 @@ impl ModelBuilder {
             cloths: Vec::new(),
             colliders: self.colliders,
             self_collision: None,
+            contact: None,
         };
         // The scene path of each pin group, for error messages.
         let mut pin_fields = Vec::new();
@@ -93,6 +102,9 @@ impl ModelBuilder {
         }
         if let Some(s) = self.self_collision {
             m.self_collision = Some(s.validated(&m)?);
+        }
+        if let Some(c) = self.contact {
+            m.contact = Some(c.validated(&m)?);
         }
         Ok(m)
     }

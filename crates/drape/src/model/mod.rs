@@ -19,6 +19,7 @@ pub use springs::Springs;
 pub use crate::topology::{SpringKind, grid_triangles};
 
 use crate::collide::Collider;
+use crate::contact::ContactSettings;
 use crate::self_collision::MarbleSettings;
 pub use crate::topology::Csr;
 use glam::Vec3;
@@ -62,6 +63,7 @@ pub struct Model {
     pub(crate) cloths: Vec<ClothInfo>,
     pub(crate) colliders: Vec<Collider>,
     pub(crate) self_collision: Option<MarbleSettings>,
+    pub(crate) contact: Option<ContactSettings>,
 }
 
 impl Model {
@@ -110,6 +112,10 @@ impl Model {
     /// Cloth–cloth collisions with marbles; `None` when they are off.
     pub fn self_collision(&self) -> Option<&MarbleSettings> {
         self.self_collision.as_ref()
+    }
+    /// Guaranteed contact; `None` for the notes' easy model (the default).
+    pub fn contact(&self) -> Option<&ContactSettings> {
+        self.contact.as_ref()
     }
     /// True when `a` and `b` are joined by a spring of any kind.
     pub fn connected(&self, a: u32, b: u32) -> bool {
