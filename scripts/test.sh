@@ -12,7 +12,9 @@ cargo test --workspace
 # build compiled every dependency again). Its tools come from a virtual environment,
 # target/pyenv, made on first use.
 bash python/setup-venv.sh target/pyenv
-PYO3_BUILD_EXTENSION_MODULE=1 PYO3_PYTHON="$PWD/target/pyenv/bin/python" cargo build --quiet --profile test -p drape-py
+# The whole workspace's libraries and tests are named so that features resolve
+# as they did for `cargo test`: only the extension and pyo3 are new.
+PYO3_BUILD_EXTENSION_MODULE=1 PYO3_PYTHON="$PWD/target/pyenv/bin/python" cargo build --quiet --profile test --workspace --lib --tests
 rm -rf target/pypkg && mkdir -p target/pypkg
 mkdir target/pypkg/drape
 # The package's own files only: not an extension a maturin build left there.
