@@ -88,12 +88,14 @@ enum Command {
         #[arg(long)]
         force: bool,
     },
-    /// Inspect an OBJ mesh: vertices, triangles, non-finite values and pairs
-    /// of triangles (sharing no vertex) that intersect. Exit code 1 when it
-    /// finds non-finite values or intersections, 2 when the file is unusable.
+    /// Inspect an OBJ mesh, or a scene's cloth as it starts: vertices,
+    /// triangles, non-finite values, pairs of triangles (sharing no vertex)
+    /// that intersect, and for a scene the cloth edges passing into a
+    /// collider and vertices inside one. Exit code 1 when it finds any, 2
+    /// when the file is unusable.
     Check {
-        /// The OBJ file.
-        file: PathBuf,
+        /// An OBJ file, a scene file, or a built-in scene's name.
+        file: String,
     },
     /// Write the torus mesh used by the mesh-drape scene.
     #[command(hide = true)]

@@ -83,6 +83,31 @@ fn check_finds_crossing_triangles_and_non_finite_values() {
     }
 }
 
+/// A scene is checked as it starts: a clean one passes; a sphere moved up
+/// through the sheet shows edges and vertices in it, and fails.
+#[test]
+fn check_counts_a_scenes_cloth_in_its_colliders() {
+    let o = drape(&scenes_dir(), &["check", "drape-on-sphere"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.contains("drape-on-sphere: 1 cloths, 1024 vertices, 1922 triangles, 1 colliders"), "{out}");
+    assert!(out.contains("cloth edges passing into a collider: 0") && out.contains("cloth vertices inside a collider: 0"), "{out}");
+    let dir = scratch("check-scene");
+    let text = std::fs::read_to_string(scenes_dir().join("drape-on-sphere.toml")).unwrap();
+    let through = text.replace("translation = [0.0, 0.0, 0.0]", "translation = [0.0, 0.3, 0.0]");
+    assert_ne!(through, text);
+    std::fs::write(dir.join("through.toml"), through).unwrap();
+    let o = drape(&dir, &["check", "through.toml"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let count = |label: &str| -> usize { stdout(&o).lines().find_map(|l| l.strip_prefix(label)).unwrap_or_else(|| panic!("{}", stdout(&o))).trim().parse().unwrap() };
+    // The sheet at y = 0.4 cuts the ball (centre 0.3, radius 0.3) in a disc of radius 0.28 m.
+    assert!(count("cloth vertices inside a collider:") > 150, "{}", stdout(&o));
+    assert!(count("cloth edges passing into a collider:") > 500, "{}", stdout(&o));
+    assert!(stderr(&o).contains("through: check failed at the start"), "{}", stderr(&o));
+    let o = drape(&dir, &["check", "no-such-scene"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
 #[test]
 fn the_committed_torus_mesh_is_what_its_generator_writes() {
     let dir = scratch("torus");
