@@ -32,6 +32,8 @@ pub struct RunStats {
     /// does not keep them): the most of each per step, and every condition
     /// it could not meet.
     guaranteed_stats: drape::contact::GuaranteeStats,
+    /// The first condition it could not meet, in words.
+    first_unsaved: Option<String>,
     /// Self-intersecting triangle pairs: at the last frame, the most and where.
     last_intersections: usize,
     max_intersections: (usize, u64),
@@ -129,6 +131,9 @@ impl RunStats {
         if self.guaranteed {
             let g = &r.guaranteed;
             self.guaranteed_stats.merge(g);
+            if self.first_unsaved.is_none() {
+                self.first_unsaved = g.first_unsaved.map(|u| unsaved_words(model, u, state.time));
+            }
             parts.push(format!("pushed: layer pairs {} triangles {}  rounds {}  cut short {}  unsaved {}", g.pushed_pairs, g.pushed_triangles, g.rounds, g.limited, g.unsaved));
         }
         if self.intersections {
@@ -186,11 +191,7 @@ impl RunStats {
         }
         if self.guaranteed {
             let g = &self.guaranteed_stats;
-            let first = match g.first_unsaved {
-                Some((v, u32::MAX)) => format!(" (the first: vertex {v} and a collider)"),
-                Some((a, b)) => format!(" (the first: vertices {a} and {b})"),
-                None => String::new(),
-            };
+            let first = self.first_unsaved.as_ref().map_or(String::new(), |w| format!(" (the first: {w})"));
             out.push(format!(
                 "guaranteed contact: at most {} layer pairs and {} triangles off colliders pushed apart in a step, at most {} rounds, at most {} vertices cut short; {} conditions a pinned or held vertex or a moving collider broke{first}",
                 g.pushed_pairs, g.pushed_triangles, g.rounds, g.limited, g.unsaved
@@ -209,6 +210,21 @@ impl RunStats {
             }
         }
         out
+    }
+}
+
+/// A condition guaranteed contact could not meet, with each vertex named as
+/// its cloth numbers it, and the time [s] it was met.
+fn unsaved_words(model: &Model, u: drape::contact::Unsaved, time: f64) -> String {
+    let vertex = |v: u32| match model.cloth_of_vertex(v) {
+        Some((c, local)) => format!("vertex {local} of cloth \"{}\"", model.cloths()[c].name),
+        None => format!("vertex {v}"),
+    };
+    match u {
+        drape::contact::Unsaved::Vertices(a, b) => format!("{} and {} by t = {time:.4} s", vertex(a), vertex(b)),
+        drape::contact::Unsaved::Collider { vertex: v, collider } => {
+            format!("{} and collider \"{}\" by t = {time:.4} s", vertex(v), model.colliders()[collider as usize].name())
+        }
     }
 }
 

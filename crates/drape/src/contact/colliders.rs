@@ -39,6 +39,31 @@ impl Trees {
     }
 }
 
+/// The cheap test of whether a triangle may come within some reach of a
+/// collider: the collider's bounding ball, or a plane's half-space.
+pub(crate) struct Near {
+    ball: Option<(Vec3, f32)>,
+    normal: Vec3,
+    origin: Vec3,
+}
+
+impl Near {
+    pub fn new(shape: &Shape, pose: &Pose) -> Near {
+        Near { ball: shape.bounding_ball().map(|(centre, r)| (pose.transform_point(centre), r)), normal: pose.rotation * Vec3::Y, origin: pose.translation }
+    }
+
+    /// Whether the triangle `w` (world) may be within `reach` [m].
+    pub fn within(&self, w: &[Vec3; 3], reach: f32) -> bool {
+        match self.ball {
+            Some((centre, r)) => {
+                let b = Aabb::of(w);
+                (centre.clamp(b.min, b.max) - centre).length() <= r + reach
+            }
+            None => w.iter().map(|&x| self.normal.dot(x - self.origin)).fold(f32::INFINITY, f32::min) <= reach,
+        }
+    }
+}
+
 /// One vertex's room with respect to one collider over a round. With a
 /// direction `n`, its displacement Δ must keep n·(Δ − centre) ≥ −room (it
 /// may approach the collider along n by at most `room` [m]); without one
@@ -94,9 +119,7 @@ pub(crate) fn bounds(colliders: &[Posed], trees: &mut Trees, positions: &[Vec3],
         let reach = if theta == 0.0 { ((free_motion + shift.length()) as f64 / GAMMA) as f32 * 1.01 + 1e-6 } else { f32::INFINITY };
         let tree = trees.get(c.index, c.collider.shape());
         let shape = c.collider.shape();
-        let bound = shape.bounding_ball().map(|(centre, r)| (c.from.transform_point(centre), r));
-        let normal = c.from.rotation * Vec3::Y;
-        let origin = c.from.translation;
+        let near = Near::new(shape, &c.from);
         let still = c.from == c.to;
         let mut chunks: Vec<Vec<Bound>> = vec![Vec::new(); triangles.len().div_ceil(CHUNK)];
         parallel::for_each_item(&mut chunks, |k, out| {
@@ -106,14 +129,7 @@ pub(crate) fn bounds(colliders: &[Posed], trees: &mut Trees, positions: &[Vec3],
                 if !w.iter().all(|x| x.is_finite()) {
                     continue;
                 }
-                let near = match bound {
-                    Some((centre, r)) => {
-                        let b = Aabb::of(&w);
-                        (centre.clamp(b.min, b.max) - centre).length() <= r + reach
-                    }
-                    None => w.iter().map(|&x| normal.dot(x - origin)).fold(f32::INFINITY, f32::min) <= reach,
-                };
-                if !near {
+                if !near.within(&w, reach) {
                     continue;
                 }
                 let local = corners(positions, tri).map(|x| c.from.inverse_transform_point(x.as_vec3()).as_dvec3());

@@ -178,17 +178,11 @@ pub(crate) fn closest_triangle_triangle(t: [DVec3; 3], u: [DVec3; 3]) -> Option<
     best
 }
 
-/// Segment ab passes through the plane of `t` inside it (a segment lying in
-/// the plane is left to the edge distances, which are then 0 where it meets).
+/// Segment ab meets triangle `t`, by the exact predicates: the positions
+/// compared are f32 values (cloth vertices, and colliders' triangles in their
+/// own frame), so nothing is lost to the conversion.
 fn segment_crosses(a: DVec3, b: DVec3, t: [DVec3; 3]) -> bool {
-    let n = (t[1] - t[0]).cross(t[2] - t[0]);
-    let (da, db) = (n.dot(a - t[0]), n.dot(b - t[0]));
-    if da * db > 0.0 || da == db {
-        return false;
-    }
-    let p = a + (b - a) * (da / (da - db));
-    let inside = |i: usize, j: usize| n.dot((t[j] - t[i]).cross(p - t[i])) >= 0.0;
-    inside(0, 1) && inside(1, 2) && inside(2, 0)
+    crate::intersect::segment_intersects_triangle(a.as_vec3(), b.as_vec3(), &t.map(|p| p.as_vec3()))
 }
 
 #[cfg(test)]

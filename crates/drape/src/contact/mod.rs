@@ -41,7 +41,6 @@
 
 mod colliders;
 mod distance;
-mod layout;
 mod objects;
 mod pairs;
 mod proximity;
@@ -56,7 +55,6 @@ use crate::model::Model;
 use crate::state::State;
 use colliders::{Posed, Trees};
 use glam::Vec3;
-use layout::Edges;
 use pairs::Pairs;
 
 /// What guaranteed contact did in a step (or a frame, merged).
@@ -74,8 +72,18 @@ pub struct GuaranteeStats {
     /// Conditions that could not be met — a pinned or held vertex, or a
     /// moving collider, driving into the cloth (summed over a frame).
     pub unsaved: u32,
-    /// The first such pair: two vertices, or a vertex and `u32::MAX` for a collider.
-    pub first_unsaved: Option<(u32, u32)>,
+    /// The first such condition.
+    pub first_unsaved: Option<Unsaved>,
+}
+
+/// A condition guaranteed contact could not meet; vertices are the model's
+/// ([`Model::cloth_of_vertex`] finds the cloth and its own index).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Unsaved {
+    /// Two cloth vertices whose features were driven into each other.
+    Vertices(u32, u32),
+    /// A cloth vertex whose triangle was driven into a collider (its index in the model).
+    Collider { vertex: u32, collider: u32 },
 }
 
 impl GuaranteeStats {
@@ -89,11 +97,10 @@ impl GuaranteeStats {
     }
 }
 
-/// Scratch of guaranteed contact and the layouts it derives (the cloth's
-/// edges, mesh colliders' hierarchies), reused from step to step.
+/// Scratch of guaranteed contact and the layouts it derives (mesh
+/// colliders' hierarchies), reused from step to step.
 #[derive(Debug, Clone, Default)]
 pub struct Workspace {
-    edges: Edges,
     trees: Trees,
     pairs: Pairs,
     boxes: Vec<Aabb>,
@@ -107,9 +114,7 @@ pub struct Workspace {
 /// at the start of the step, `inv_mass` is 0 for pinned and held vertices.
 pub(crate) fn respond(model: &Model, settings: &ContactSettings, contacts: Option<&ContactQuery>, inv_mass: &[f32], start: &[Vec3], dt: f32, state: &mut State, ws: &mut Workspace) -> GuaranteeStats {
     let triangles = model.triangles();
-    if !ws.edges.fits(triangles.len()) {
-        ws.edges = Edges::new(triangles);
-    }
+    let edges = model.edges();
     let n = start.len();
     // Proximity: the pairs whose boxes over the step overlap. The boxes also
     // hold the cloth's mean displacement and a thickness more than proximity
@@ -121,10 +126,10 @@ pub(crate) fn respond(model: &Model, settings: &ContactSettings, contacts: Optio
         let h = Aabb::of(&[a, b, a + mean]);
         Aabb { min: h.min - grow, max: h.max + grow }
     }));
-    pairs::find(start, &ws.boxes, triangles, &ws.edges, &mut ws.pairs);
+    pairs::find(start, &ws.boxes, triangles, edges, &mut ws.pairs);
     ws.moved.clear();
     ws.moved.resize(n, false);
-    let layers = proximity::Layers { triangles, edges: &ws.edges, inv_mass, thickness: settings.thickness, friction: settings.friction, iterations: settings.iterations };
+    let layers = proximity::Layers { triangles, edges, inv_mass, thickness: settings.thickness, friction: settings.friction, iterations: settings.iterations };
     let pushed_pairs = proximity::resolve(&layers, &ws.pairs, start, &mut state.positions, &mut ws.moved, &mut ws.proximity);
     let posed: Vec<Posed> = contacts.map_or_else(Vec::new, |q| q.posed().map(|(index, collider, from, to, response)| Posed { index, collider, from, to, response }).collect());
     let pushed_triangles = objects::resolve(&posed, &mut ws.trees, triangles, inv_mass, start, &mut state.positions, settings.thickness, settings.iterations, &mut ws.moved, &mut ws.objects);
@@ -132,7 +137,7 @@ pub(crate) fn respond(model: &Model, settings: &ContactSettings, contacts: Optio
     for v in (0..n).filter(|&v| ws.moved[v]) {
         state.velocities[v] = (state.positions[v] - start[v]) * inv_dt;
     }
-    let step = rounds::Step { triangles, edges: &ws.edges, mass: model.mass(), inv_mass, thickness: settings.thickness, max_rounds: settings.max_rounds };
+    let step = rounds::Step { triangles, edges, mass: model.mass(), inv_mass, thickness: settings.thickness, max_rounds: settings.max_rounds };
     let o = rounds::run(&step, &posed, &mut ws.trees, (&ws.boxes, &ws.pairs), start, dt, &mut state.positions, &mut state.velocities, &mut ws.rounds);
     GuaranteeStats { pushed_pairs, pushed_triangles, rounds: o.rounds, limited: o.limited, unsaved: o.unsaved, first_unsaved: o.first_unsaved }
 }

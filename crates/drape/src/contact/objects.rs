@@ -5,11 +5,10 @@
 //! separated them at the start, with the collider's friction on the
 //! sliding of the contact point relative to the surface.
 
-use super::colliders::{Posed, Trees, closest};
+use super::colliders::{Near, Posed, Trees, closest};
 use super::distance::closest_on_triangle;
 use super::pairs::corners;
 use crate::collide::Response;
-use crate::intersect::bvh::Aabb;
 use glam::Vec3;
 
 /// One triangle near one collider: the corners' weights of the contact
@@ -23,6 +22,10 @@ struct Touch {
     s0: Vec3,
     s1: Vec3,
     mu: f32,
+    /// Σ wₖ² / mₖ: how the push is shared (0: every corner kinematic).
+    denom: f32,
+    /// The normal push it has given this step [m].
+    pushed: f32,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -50,8 +53,7 @@ pub(crate) fn resolve(
     for c in colliders {
         let shape = c.collider.shape();
         let tree = trees.get(c.index, shape);
-        let bound = shape.bounding_ball().map(|(centre, r)| (c.from.transform_point(centre), r));
-        let (normal, origin) = (c.from.rotation * Vec3::Y, c.from.translation);
+        let near = Near::new(shape, &c.from);
         let mu = match c.response {
             Response::Slide => 0.0,
             Response::Friction(mu) => mu,
@@ -61,14 +63,7 @@ pub(crate) fn resolve(
             let (a, b) = (tri.map(|v| start[v as usize]), tri.map(|v| x[v as usize]));
             let motion = (0..3).map(|i| a[i].distance(b[i])).fold(0.0f32, f32::max);
             let reach = thickness + motion;
-            let near = match bound {
-                Some((centre, r)) => {
-                    let h = Aabb::of(&a);
-                    (centre.clamp(h.min, h.max) - centre).length() <= r + reach
-                }
-                None => a.iter().map(|&p| normal.dot(p - origin)).fold(f32::INFINITY, f32::min) <= reach,
-            };
-            if !near || !(a.iter().all(|p| p.is_finite()) && b.iter().all(|p| p.is_finite())) {
+            if !near.within(&a, reach) || !(a.iter().all(|p| p.is_finite()) && b.iter().all(|p| p.is_finite())) {
                 continue;
             }
             let local = corners(start, tri).map(|p| c.from.inverse_transform_point(p.as_vec3()).as_dvec3());
@@ -83,44 +78,51 @@ pub(crate) fn resolve(
             }
             let n = c.to.rotation * ((q - on_surface) / d).as_vec3();
             let sl = on_surface.as_vec3();
-            s.touches.push(Touch { tri, w, n, s0: c.from.transform_point(sl), s1: c.to.transform_point(sl), mu });
+            if !movable(&w, &tri, inv_mass) {
+                continue;
+            }
+            let denom = (0..3).map(|k| w[k] * w[k] * inv_mass[tri[k] as usize]).sum();
+            s.touches.push(Touch { tri, w, n, s0: c.from.transform_point(sl), s1: c.to.transform_point(sl), mu, denom, pushed: 0.0 });
         }
     }
     let im = |v: u32| inv_mass[v as usize];
-    let mut pushed = vec![0.0f32; s.touches.len()];
     let mut count = 0;
     for _ in 0..iterations {
-        for (t, p) in s.touches.iter().zip(&mut pushed) {
+        for t in &mut s.touches {
             let point: Vec3 = (0..3).map(|k| x[t.tri[k] as usize] * t.w[k]).sum();
             let gap = t.n.dot(point - t.s1);
-            let denom: f32 = (0..3).map(|k| t.w[k] * t.w[k] * im(t.tri[k])).sum();
-            if gap >= thickness || !(denom > 0.0) {
+            if gap >= thickness || !(t.denom > 0.0) {
                 continue;
             }
-            let lambda = (thickness - gap) / denom;
+            let lambda = (thickness - gap) / t.denom;
             for k in 0..3 {
                 x[t.tri[k] as usize] += t.n * (t.w[k] * im(t.tri[k]) * lambda);
                 moved[t.tri[k] as usize] |= im(t.tri[k]) != 0.0;
             }
-            count += (*p == 0.0) as u32;
-            *p += thickness - gap;
+            count += (t.pushed == 0.0) as u32;
+            t.pushed += thickness - gap;
         }
     }
-    for (t, &p) in s.touches.iter().zip(&pushed) {
-        let denom: f32 = (0..3).map(|k| t.w[k] * t.w[k] * im(t.tri[k])).sum();
-        if p == 0.0 || !(denom > 0.0) {
-            continue;
-        }
+    for t in s.touches.iter().filter(|t| t.pushed > 0.0) {
         let slide: Vec3 = (0..3).map(|k| (x[t.tri[k] as usize] - start[t.tri[k] as usize]) * t.w[k]).sum::<Vec3>() - (t.s1 - t.s0);
         let tangent = slide - t.n * t.n.dot(slide);
         let len = tangent.length();
         if !(len > 0.0) {
             continue;
         }
-        let keep = if t.mu.is_finite() { (t.mu * p / len).min(1.0) } else { 1.0 };
+        let keep = if t.mu.is_finite() { (t.mu * t.pushed / len).min(1.0) } else { 1.0 };
         for k in 0..3 {
-            x[t.tri[k] as usize] -= tangent * (keep * t.w[k] * im(t.tri[k]) / denom);
+            x[t.tri[k] as usize] -= tangent * (keep * t.w[k] * im(t.tri[k]) / t.denom);
         }
     }
     count
+}
+
+/// Whether a contact point with corner weights `w` on `vertices` can be
+/// pushed through its free vertices: it moves by at least half of what they
+/// move (the weights of the free ones add up to at least ½). A point mostly
+/// on pinned or held vertices would fling the others by many times its gap;
+/// the fail-safe keeps it safe, or reports it.
+pub(crate) fn movable(w: &[f32], vertices: &[u32], inv_mass: &[f32]) -> bool {
+    w.iter().zip(vertices).filter(|(_, v)| inv_mass[**v as usize] != 0.0).map(|(w, _)| w.abs()).sum::<f32>() >= 0.5
 }

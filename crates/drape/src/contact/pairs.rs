@@ -1,17 +1,21 @@
 //! Which features of the cloth may meet in a round: every point–triangle and
-//! edge–edge pair that shares no vertex and whose boxes overlap, with its
-//! distance. Each vertex has a box that holds every place the round may put
-//! it (the caller's); a triangle's or an edge's box is the union of its
-//! corners'. Pairs whose boxes are apart cannot touch in the round, so only
-//! the listed ones need checking. Broad phase: a [`Bvh`] over the
+//! edge–edge pair that shares no vertex, whose boxes overlap, and whose
+//! distance is within the reach of its vertices, with that distance. Each
+//! vertex has a box that holds every place the round may put it (the
+//! caller's); a triangle's or an edge's box is the union of its corners'.
+//! Pairs whose boxes are apart cannot touch in the round; nor can pairs
+//! farther apart than the largest move of a vertex of one feature plus that
+//! of the other (a point of a feature moves by a weighted mean of its
+//! corners' moves), which leaves out the in-plane neighbours of a cloth at
+//! rest. So only the listed ones need checking. Broad phase: a [`Bvh`] over the
 //! triangles' boxes, queried by each vertex and each edge. Work is cut into
 //! fixed chunks whose results are concatenated in order, so the pairs and
 //! their order do not depend on the thread count.
 
 use super::distance::{point_triangle, segment_segment};
-use super::layout::Edges;
 use crate::intersect::bvh::{Aabb, Bvh};
 use crate::parallel;
+use crate::topology::Edges;
 use glam::{DVec3, Vec3};
 
 /// Vertices or edges per work item.
@@ -55,14 +59,16 @@ pub(crate) fn corners(positions: &[Vec3], t: [u32; 3]) -> [DVec3; 3] {
 }
 
 /// Every pair whose boxes overlap (vertex `v` may be anywhere in
-/// `boxes[v]`), with its distance at `positions`, into `out`. Vertices with
-/// a non-finite position or box are left out (the guard stops such a state).
+/// `boxes[v]`) and whose distance at `positions` is within [`reach`] of its
+/// vertices, with that distance, into `out`. Vertices with a non-finite
+/// position or box are left out (the guard stops such a state).
 pub(crate) fn find(positions: &[Vec3], boxes: &[Aabb], triangles: &[[u32; 3]], edges: &Edges, out: &mut Pairs) {
     out.point_triangle.clear();
     out.edge_edge.clear();
     let ok = |v: u32| positions[v as usize].is_finite() && boxes[v as usize].min.is_finite() && boxes[v as usize].max.is_finite();
     let union = |vs: &[u32]| if vs.iter().all(|&v| ok(v)) { vs.iter().fold(Aabb::EMPTY, |b, &v| b.union(boxes[v as usize])) } else { Aabb::EMPTY };
     let edge_boxes: Vec<Aabb> = edges.ends.iter().map(|e| union(e)).collect();
+    let far = |vs: &[u32]| vs.iter().map(|&v| reach(positions[v as usize], &boxes[v as usize])).fold(0.0, f64::max);
     let bvh = Bvh::build(triangles.iter().map(|t| union(t)).collect());
     let mut jobs: Vec<Job> = (0..positions.len().div_ceil(CHUNK))
         .map(|k| Job { first: k * CHUNK, ..Job::default() })
@@ -78,7 +84,10 @@ pub(crate) fn find(positions: &[Vec3], boxes: &[Aabb], triangles: &[[u32; 3]], e
                 bvh.query(&boxes[p], |t| {
                     let tri = triangles[t as usize];
                     if !tri.contains(&(p as u32)) {
-                        job.vt.push(PointTriangle { p: p as u32, t, d: point_triangle(x, corners(positions, tri)) });
+                        let d = point_triangle(x, corners(positions, tri));
+                        if d <= far(&[p as u32]) + far(&tri) {
+                            job.vt.push(PointTriangle { p: p as u32, t, d });
+                        }
                     }
                 });
             }
@@ -90,6 +99,7 @@ pub(crate) fn find(positions: &[Vec3], boxes: &[Aabb], triangles: &[[u32; 3]], e
                     continue;
                 }
                 let (xa, xb) = (positions[a as usize].as_dvec3(), positions[b as usize].as_dvec3());
+                let own_reach = far(&[a, b]);
                 bvh.query(&own, |t| {
                     for &f in &edges.of_triangle[t as usize] {
                         let [c, d] = edges.ends[f as usize];
@@ -97,7 +107,9 @@ pub(crate) fn find(positions: &[Vec3], boxes: &[Aabb], triangles: &[[u32; 3]], e
                             continue;
                         }
                         let dist = segment_segment(xa, xb, positions[c as usize].as_dvec3(), positions[d as usize].as_dvec3());
-                        job.ee.push(EdgeEdge { e: e as u32, f, d: dist });
+                        if dist <= own_reach + far(&[c, d]) {
+                            job.ee.push(EdgeEdge { e: e as u32, f, d: dist });
+                        }
                     }
                 });
             }
@@ -109,14 +121,22 @@ pub(crate) fn find(positions: &[Vec3], boxes: &[Aabb], triangles: &[[u32; 3]], e
     }
 }
 
+/// The farthest a vertex at `x` may move within its `b`ox [m]: the distance
+/// to the box's farthest corner, rounded up.
+fn reach(x: Vec3, b: &Aabb) -> f64 {
+    let (x, lo, hi) = (x.as_dvec3(), b.min.as_dvec3(), b.max.as_dvec3());
+    (hi - x).abs().max((lo - x).abs()).length() * (1.0 + 1e-6)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// The hierarchy finds exactly the pairs a search of all pairs finds.
+    /// The hierarchy finds exactly the pairs a search of all pairs finds, and
+    /// the reach leaves some overlapping pairs out.
     #[test]
     fn matches_brute_force_on_a_crumpled_sheet() {
-        let (nx, ny) = (9u32, 7u32);
+        let (nx, ny) = (18u32, 14u32);
         let triangles = crate::model::grid_triangles(nx, ny);
         let mut seed = 12345u32;
         let mut rnd = || {
@@ -124,26 +144,44 @@ mod tests {
             (seed >> 8) as f32 / (1 << 24) as f32 - 0.5
         };
         let positions: Vec<Vec3> = (0..nx * ny).map(|i| Vec3::new((i % nx) as f32 * 0.1, 0.3 * rnd(), (i / nx) as f32 * 0.1) + 0.03 * Vec3::new(rnd(), rnd(), rnd())).collect();
-        let boxes: Vec<Aabb> = positions.iter().map(|&x| Aabb::of(&[x, x + 0.3 * Vec3::new(rnd(), rnd(), rnd())])).collect();
+        let boxes: Vec<Aabb> = positions.iter().map(|&x| Aabb::of(&[x, x + 0.12 * Vec3::new(rnd(), rnd(), rnd())])).collect();
         let edges = Edges::new(&triangles);
         let mut pairs = Pairs::default();
         find(&positions, &boxes, &triangles, &edges, &mut pairs);
         let hull = |vs: &[u32]| vs.iter().fold(Aabb::EMPTY, |b, &v| b.union(boxes[v as usize]));
-        let (mut vt, mut ee) = (Vec::new(), Vec::new());
+        let x = |v: u32| positions[v as usize].as_dvec3();
+        // The farthest any point of the box is from the vertex, sampled at its corners.
+        let moves = |vs: &[u32]| -> f64 {
+            let corner = |v: u32, k: u32| {
+                let b = &boxes[v as usize];
+                DVec3::new(if k & 1 == 0 { b.min.x } else { b.max.x } as f64, if k & 2 == 0 { b.min.y } else { b.max.y } as f64, if k & 4 == 0 { b.min.z } else { b.max.z } as f64)
+            };
+            vs.iter().flat_map(|&v| (0..8).map(move |k| (corner(v, k) - x(v)).length())).fold(0.0, f64::max)
+        };
+        let (mut vt, mut ee, mut apart) = (Vec::new(), Vec::new(), 0);
         for p in 0..positions.len() as u32 {
             for (t, tri) in triangles.iter().enumerate() {
                 if !tri.contains(&p) && boxes[p as usize].overlaps(&hull(tri)) {
-                    vt.push((p, t as u32));
+                    if point_triangle(x(p), corners(&positions, *tri)) <= moves(&[p]) + moves(tri) {
+                        vt.push((p, t as u32));
+                    } else {
+                        apart += 1;
+                    }
                 }
             }
         }
         for (e, &[a, b]) in edges.ends.iter().enumerate() {
             for (f, &[c, d]) in edges.ends.iter().enumerate().skip(e + 1) {
                 if ![c, d].contains(&a) && ![c, d].contains(&b) && hull(&[a, b]).overlaps(&hull(&[c, d])) {
-                    ee.push((e as u32, f as u32));
+                    if segment_segment(x(a), x(b), x(c), x(d)) <= moves(&[a, b]) + moves(&[c, d]) {
+                        ee.push((e as u32, f as u32));
+                    } else {
+                        apart += 1;
+                    }
                 }
             }
         }
+        assert!(apart > 100, "the reach leaves pairs out: {apart} (listed: {} and {})", vt.len(), ee.len());
         for p in &pairs.point_triangle {
             assert_eq!(p.d, point_triangle(positions[p.p as usize].as_dvec3(), corners(&positions, triangles[p.t as usize])));
         }

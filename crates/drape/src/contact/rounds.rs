@@ -21,11 +21,12 @@
 //! they got to; after the last round they stay there, with a velocity that
 //! agrees with the move.
 
+use super::Unsaved;
 use super::colliders::{self, Bound, Posed, Trees};
 use super::distance::{closest_between_segments, closest_on_triangle};
-use super::layout::Edges;
 use super::pairs::{self, Pairs};
 use crate::intersect::bvh::Aabb;
+use crate::topology::Edges;
 use glam::Vec3;
 
 /// Fraction of a pair's distance that a round may close (dimensionless).
@@ -59,10 +60,9 @@ pub(crate) struct Outcome {
     /// Vertices left short of their end position after the last round.
     pub limited: u32,
     /// Conditions that could not be met (a kinematic vertex or a moving
-    /// collider driving into the cloth), and the first such vertex pair
-    /// (the second is `u32::MAX` for a collider).
+    /// collider driving into the cloth), and the first of them.
     pub unsaved: u32,
-    pub first_unsaved: Option<(u32, u32)>,
+    pub first_unsaved: Option<Unsaved>,
 }
 
 /// Two vertices of a listed pair, `i` on one feature and `j` on the other,
@@ -95,12 +95,14 @@ pub(crate) struct Scratch {
     broken: Vec<bool>,
     boxes: Vec<Aabb>,
     pairs: Pairs,
+    /// The boxes `pairs` were found with in this step (empty: none yet).
+    found_boxes: Vec<Aabb>,
     links: Vec<Link>,
     bounds: Vec<Bound>,
     /// Per vertex: its collider bounds, `bounds[bound_start[v]..bound_start[v + 1]]`.
     bound_start: Vec<u32>,
-    /// Conditions that could not be met: vertex pairs (`u32::MAX` for a collider).
-    unsaved: Vec<(u32, u32)>,
+    /// Conditions that could not be met.
+    unsaved: Vec<Unsaved>,
 }
 
 /// Inputs of [`run`] that stay the same over a step.
@@ -119,8 +121,9 @@ pub(crate) struct Step<'a> {
 /// Moves `positions` (end positions on entry) to where the rounds got them
 /// from `start`; vertices left short get the velocity of their move over `dt`.
 /// `colliders` are posed at the step's start and end.
-/// `found` are pairs already found at `start` with their boxes: the first
-/// round takes them when its own boxes fit inside.
+/// `found` are pairs already found at `start` with their boxes: a round
+/// takes them, or the last ones it found itself, when its own boxes fit
+/// inside (every position it may reach is then where they were looked for).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn run(step: &Step, colliders: &[Posed], trees: &mut Trees, found: (&[Aabb], &Pairs), start: &[Vec3], dt: f32, positions: &mut [Vec3], velocities: &mut [Vec3], s: &mut Scratch) -> Outcome {
     let n = start.len();
@@ -132,6 +135,7 @@ pub(crate) fn run(step: &Step, colliders: &[Posed], trees: &mut Trees, found: (&
     s.broken.resize(n, false);
     s.want.resize(n, Vec3::ZERO);
     let mut out = Outcome::default();
+    s.found_boxes.clear();
     let at_end: Vec<Posed> = colliders.iter().map(|c| Posed { from: c.to, ..*c }).collect();
     for round in 0..step.max_rounds.max(1) {
         for v in 0..n {
@@ -141,7 +145,7 @@ pub(crate) fn run(step: &Step, colliders: &[Posed], trees: &mut Trees, found: (&
             break;
         }
         out.rounds = round + 1;
-        let limited = if round == 0 { one_round(step, colliders, trees, Some(found), positions, s, &mut out) } else { one_round(step, &at_end, trees, None, positions, s, &mut out) };
+        let limited = one_round(step, if round == 0 { colliders } else { &at_end }, trees, found, positions, s, &mut out);
         if limited == 0 {
             break;
         }
@@ -171,7 +175,7 @@ pub(crate) fn mean_displacement(mass: &[f32], inv_mass: &[f32], a: &[Vec3], b: &
 
 /// One round from `s.y` toward `target`; returns how many free vertices it cut short.
 #[allow(clippy::too_many_arguments)]
-fn one_round(step: &Step, colliders: &[Posed], trees: &mut Trees, found: Option<(&[Aabb], &Pairs)>, target: &[Vec3], s: &mut Scratch, out: &mut Outcome) -> u32 {
+fn one_round(step: &Step, colliders: &[Posed], trees: &mut Trees, found: (&[Aabb], &Pairs), target: &[Vec3], s: &mut Scratch, out: &mut Outcome) -> u32 {
     let n = s.y.len();
     let free = |v: usize| step.inv_mass[v] != 0.0;
     // The cloth's mean displacement: vertices moving with it move with each other.
@@ -202,13 +206,16 @@ fn one_round(step: &Step, colliders: &[Posed], trees: &mut Trees, found: Option<
         }
         s.boxes.push(Aabb { min: b.min - grow, max: b.max + grow });
     }
-    let pairs = match found {
-        // Boxes inside those the pairs were found with: every pair they overlap is there.
-        Some((boxes, pairs)) if boxes.len() == n && s.boxes.iter().zip(boxes).all(|(a, b)| a.min.cmpge(b.min).all() && a.max.cmple(b.max).all()) => pairs,
-        _ => {
+    // Boxes inside those some pairs were found with: every pair that may meet is there.
+    let inside = |boxes: &[Aabb]| boxes.len() == n && s.boxes.iter().zip(boxes).all(|(a, b)| a.min.cmpge(b.min).all() && a.max.cmple(b.max).all());
+    let pairs = if inside(found.0) {
+        found.1
+    } else {
+        if !inside(&s.found_boxes) {
             pairs::find(&s.y, &s.boxes, step.triangles, step.edges, &mut s.pairs);
-            &s.pairs
+            s.found_boxes.clone_from(&s.boxes);
         }
+        &s.pairs
     };
     let eps = colliders::rounding(&s.y);
     let y = &s.y;
@@ -324,7 +331,7 @@ fn settle(step: &Step, s: &mut Scratch, report: bool) -> bool {
                 continue;
             }
             if report {
-                s.unsaved.push((l.i, l.j));
+                s.unsaved.push(Unsaved::Vertices(l.i, l.j));
                 continue;
             }
             if !(free(i) || free(j)) {
@@ -352,7 +359,7 @@ fn settle(step: &Step, s: &mut Scratch, report: bool) -> bool {
                     continue;
                 }
                 if report {
-                    s.unsaved.push((v as u32, u32::MAX));
+                    s.unsaved.push(Unsaved::Collider { vertex: v as u32, collider: bound.collider });
                     continue;
                 }
                 if !free(v) {

@@ -3,11 +3,11 @@
 //! that already intersects).
 
 use super::colliders::{self, Posed, Trees};
-use super::layout::Edges;
 use super::pairs::{self, Pairs};
 use crate::error::ModelError;
 use crate::intersect::bvh::Aabb;
 use crate::model::Model;
+use crate::topology::Edges;
 use glam::Vec3;
 
 /// Most rounds and proximity sweeps a scene may ask for.
@@ -72,8 +72,7 @@ impl ContactSettings {
                 local(cu, *u)
             )));
         }
-        let edges = Edges::new(&model.triangles);
-        let (reach, closest) = rest_clearance(model, &x, &edges);
+        let (reach, closest) = rest_clearance(model, &x, &model.edges);
         if self.thickness > 0.5 * closest && closest < reach {
             return Err(p(
                 "thickness",
@@ -89,8 +88,7 @@ impl ContactSettings {
         let first = bounds.iter().find(|b| b.room < 0.0).map(|b| (b.vertex, b.collider)).or(inside);
         if let Some((vertex, collider)) = first {
             let name = model.colliders[collider as usize].name();
-            let c = cloth_of_vertex(model, vertex);
-            let v = vertex - model.cloths[c].vertices.start;
+            let (c, v) = model.cloth_of_vertex(vertex).unwrap_or((0, vertex));
             return Err(ModelError::contact(format!("vertex {v} of cloth[{c}] touches or is inside collider \"{name}\" at the start; guaranteed contact needs the cloth clear of every collider")));
         }
         Ok(self)
@@ -105,7 +103,7 @@ fn rest_clearance(model: &Model, x: &[Vec3], edges: &Edges) -> (f32, f32) {
     let boxes: Vec<Aabb> = x.iter().map(|&p| Aabb { min: p - grow, max: p + grow }).collect();
     let mut found = Pairs::default();
     pairs::find(x, &boxes, &model.triangles, edges, &mut found);
-    let same = |a: u32, b: u32| cloth_of_vertex(model, a) == cloth_of_vertex(model, b);
+    let same = |a: u32, b: u32| model.cloth_of_vertex(a).map(|c| c.0) == model.cloth_of_vertex(b).map(|c| c.0);
     let vt = found.point_triangle.iter().filter(|p| same(p.p, model.triangles[p.t as usize][0])).map(|p| p.d);
     let ee = found.edge_edge.iter().filter(|p| same(edges.ends[p.e as usize][0], edges.ends[p.f as usize][0])).map(|p| p.d);
     (reach, vt.chain(ee).fold(reach as f64, f64::min) as f32)
@@ -113,8 +111,4 @@ fn rest_clearance(model: &Model, x: &[Vec3], edges: &Edges) -> (f32, f32) {
 
 fn cloth_of(model: &Model, triangle: u32) -> usize {
     model.cloths.iter().position(|c| c.triangles.contains(&triangle)).unwrap_or(0)
-}
-
-fn cloth_of_vertex(model: &Model, v: u32) -> usize {
-    model.cloths.iter().position(|c| c.vertices.contains(&v)).unwrap_or(0)
 }

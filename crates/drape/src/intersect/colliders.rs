@@ -32,11 +32,11 @@ pub fn count_collider_crossings(model: &Model, positions: &[Vec3], t: f64) -> us
     if colliders.is_empty() {
         return 0;
     }
-    let edges = edges(model.triangles());
+    let edges = &model.edges().ends;
     let poses: Vec<_> = colliders.iter().map(|c| c.pose_at(t)).collect();
     let mut counts = vec![0u32; edges.len().div_ceil(CHUNK)];
     parallel::for_each_item(&mut counts, |k, count| {
-        for &(a, b) in &edges[k * CHUNK..((k + 1) * CHUNK).min(edges.len())] {
+        for &[a, b] in &edges[k * CHUNK..((k + 1) * CHUNK).min(edges.len())] {
             let (pa, pb) = (positions[a as usize], positions[b as usize]);
             let crosses = colliders.iter().zip(&poses).any(|(c, pose)| edge_enters(c, pose.inverse_transform_point(pa), pose.inverse_transform_point(pb)));
             *count += crosses as u32;
@@ -104,14 +104,6 @@ pub(crate) fn edge_enters(c: &Collider, a: Vec3, b: Vec3) -> bool {
     }
 }
 
-/// Each edge of the triangles once, (smaller index, larger), sorted.
-fn edges(triangles: &[[u32; 3]]) -> Vec<(u32, u32)> {
-    let mut e: Vec<(u32, u32)> = triangles.iter().flat_map(|t| (0..3).map(move |k| (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3])))).collect();
-    e.sort_unstable();
-    e.dedup();
-    e
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -143,10 +135,5 @@ mod tests {
         assert!(edge_enters(&ring, Vec3::new(0.5, 0.03, 0.0), Vec3::new(0.5, -0.03, 0.0)));
         assert!(!edge_enters(&ring, Vec3::new(0.3, 0.03, 0.0), Vec3::new(0.3, -0.03, 0.0)));
         assert!(edge_enters(&ring, Vec3::new(0.5, 0.0, 0.0), Vec3::new(0.5, -0.1, 0.0)), "an end inside");
-    }
-
-    #[test]
-    fn each_edge_is_counted_once() {
-        assert_eq!(edges(&[[0, 1, 2], [2, 1, 3]]), vec![(0, 1), (0, 2), (1, 2), (1, 3), (2, 3)]);
     }
 }

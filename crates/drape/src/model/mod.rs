@@ -22,6 +22,7 @@ use crate::collide::Collider;
 use crate::contact::ContactSettings;
 use crate::self_collision::MarbleSettings;
 pub use crate::topology::Csr;
+use crate::topology::Edges;
 use glam::Vec3;
 use std::ops::Range;
 
@@ -58,6 +59,8 @@ pub struct Model {
     /// For each vertex, the vertices it shares a spring with, sorted.
     pub(crate) neighbours: Csr,
     pub(crate) vertex_triangles: Csr,
+    /// The triangles' unique edges: what the contact and crossing tests walk.
+    pub(crate) edges: Edges,
     pub(crate) pins: Vec<PinGroup>,
     pub(crate) forces: ForceParams,
     pub(crate) cloths: Vec<ClothInfo>,
@@ -116,6 +119,15 @@ impl Model {
     /// Guaranteed contact; `None` for the notes' easy model (the default).
     pub fn contact(&self) -> Option<&ContactSettings> {
         self.contact.as_ref()
+    }
+    pub(crate) fn edges(&self) -> &Edges {
+        &self.edges
+    }
+    /// The cloth a model vertex belongs to, and its index within that cloth
+    /// (the numbering of the cloth's own mesh or grid); `None` past the last.
+    pub fn cloth_of_vertex(&self, v: u32) -> Option<(usize, u32)> {
+        let c = self.cloths.iter().position(|c| c.vertices.contains(&v))?;
+        Some((c, v - self.cloths[c].vertices.start))
     }
     /// True when `a` and `b` are joined by a spring of any kind.
     pub fn connected(&self, a: u32, b: u32) -> bool {

@@ -65,3 +65,64 @@ fn a_strip_twisted_three_turns_from_one_end_never_passes_through_itself_and_thre
     assert_eq!(a.positions, b.positions, "the same bits on 1 and 2 threads");
     assert_eq!(a.velocities, b.velocities);
 }
+
+/// A 0.5 m, 21 × 21 cloth held at its four corners at y = 0 and a ball of
+/// radius 8 cm rising from below at 1.5 m/s through where it hangs; `pin_middle`
+/// holds the middle vertex too, right in the ball's way. Explicit at
+/// 1/2400 s, for 0.4 s (0.16 s with the middle held, while the ball is
+/// still round it: later the cloth tied to it would tear); after every step,
+/// the cloth is checked against the ball and itself. Returns the last state
+/// and the merged report.
+fn rising_ball(pin_middle: bool) -> (Model, State, StepReport) {
+    use drape::collide::{Collider, ColliderMotion, Pose, Response, Shape};
+    let mut g = GridSpec::new(0.5, 0.5, 21, 21);
+    g.origin = Vec3::new(-0.25, 0.0, 0.25);
+    let mut pins = vec![PinSpec { selector: PinSelector::Corners(vec![Corner::I0J0, Corner::INJ0, Corner::I0JN, Corner::INJN]), motion: PinMotion::Fixed }];
+    if pin_middle {
+        pins.push(PinSpec { selector: PinSelector::GridCoords(vec![[10, 10]]), motion: PinMotion::Fixed });
+    }
+    let cloth = ClothSpec::grid(g).with_pins(pins);
+    let motion = ColliderMotion::Velocity { start: Pose::at(Vec3::new(0.0, -0.2, 0.0)), linear: Vec3::new(0.0, 1.5, 0.0), angular: Vec3::new(0.0, 2.0, 0.0) };
+    let ball = Collider::new("ball", Shape::Sphere { radius: 0.08 }, motion, Response::Friction(0.3), 0.0, "collider[0]").unwrap();
+    let m = guaranteed(ModelBuilder::new().cloth(cloth).collider(ball), 1e-3);
+    let (mut state, mut solver) = (State::new(&m), Solver::new(&m, SolverSettings::default()));
+    let mut total = StepReport::default();
+    for s in 0..if pin_middle { 384 } else { 960 } {
+        let r = solver.step(&m, &mut state, &Control::NONE, 1.0 / 2400.0).unwrap();
+        total.merge(&r);
+        let crossings = intersect::count_collider_crossings(&m, &state.positions, state.time);
+        let inside = state.positions.iter().filter(|x| m.colliders()[0].penetration(**x, state.time) > 0.0).count();
+        let pairs = intersect::count_self_intersections(&state.positions, m.triangles());
+        if !pin_middle {
+            assert_eq!(r.guaranteed.unsaved, 0, "step {s}: {r:?}");
+        }
+        // A held vertex in the ball's way cannot be saved; it alone may end inside.
+        let allowed = if pin_middle && r.guaranteed.unsaved > 0 { 6 } else { 0 };
+        assert!(crossings <= allowed && inside <= allowed.min(1) && pairs == 0, "step {s}: {crossings} edges and {inside} vertices in the ball, {pairs} crossing pairs ({r:?})");
+    }
+    (m, state, total)
+}
+
+/// A moving collider pushes the cloth ahead of it: the ball lifts the
+/// middle of the cloth over its top and never has cloth inside.
+#[test]
+fn a_ball_rising_through_a_held_cloth_lifts_it_and_never_has_cloth_inside() {
+    let (m, state, report) = rising_ball(false);
+    let top = -0.2 + 1.5 * state.time as f32 + 0.08;
+    let middle = state.positions[10 * 21 + 10];
+    assert!(middle.y > top - 0.01 && middle.y < top + 0.02, "the middle rides on the ball's top ({top} m): {middle}");
+    assert!(report.guaranteed.pushed_triangles > 0 || report.contacts.contacts > 0, "{report:?}");
+    assert_eq!(report.guaranteed.unsaved, 0);
+    assert!(m.colliders()[0].penetration(middle, state.time) <= 0.0);
+}
+
+/// A held vertex in a moving collider's way is beyond saving: that is
+/// reported with the vertex, and the run goes on.
+#[test]
+fn a_held_vertex_in_a_moving_colliders_way_is_reported_and_the_run_goes_on() {
+    let (m, state, report) = rising_ball(true);
+    assert!(report.guaranteed.unsaved > 0, "{:?}", report.guaranteed);
+    let Some(drape::contact::Unsaved::Collider { vertex: v, collider: 0 }) = report.guaranteed.first_unsaved else { panic!("a vertex against the ball: {:?}", report.guaranteed) };
+    assert!(m.rest_positions()[v as usize].length() < 0.04, "the named vertex is the held middle or next to it: {v}");
+    assert_eq!(state.positions[10 * 21 + 10], Vec3::ZERO, "the held vertex stays held");
+}
