@@ -1,7 +1,10 @@
 //! `drape check FILE.obj`: vertices, triangles, non-finite values and
 //! self-intersecting triangle pairs of a mesh. `drape check SCENE` (a scene
 //! file or a built-in name): the same for the scene's cloth as it starts,
-//! and its edges that pass into a collider and vertices inside one.
+//! and its edges that pass into a collider and vertices inside one (inside
+//! the solid, not within its thickness). A scene with guaranteed contact
+//! whose start crosses is refused as it loads, as `drape run` refuses it,
+//! with the first crossing named.
 
 use crate::Failure;
 use anyhow::anyhow;
@@ -45,7 +48,7 @@ fn check_scene(arg: &str) -> Result<(), Failure> {
     let pairs = count_self_intersections(x, model.triangles());
     let skipped = skipped_triangles(x, model.triangles());
     let crossings = count_collider_crossings(model, x, state.time);
-    let inside = x.iter().filter(|p| model.colliders().iter().any(|c| c.penetration(**p, state.time) > 0.0)).count();
+    let inside = x.iter().filter(|p| model.colliders().iter().any(|c| c.project(**p, state.time).inside)).count();
     println!(
         "{}: {} cloths, {} vertices, {} triangles, {} colliders",
         scene.name,

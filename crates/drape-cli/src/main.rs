@@ -92,7 +92,8 @@ enum Command {
     /// triangles, non-finite values, pairs of triangles (sharing no vertex)
     /// that intersect, and for a scene the cloth edges passing into a
     /// collider and vertices inside one. Exit code 1 when it finds any, 2
-    /// when the file is unusable.
+    /// when the file is unusable (a scene with guaranteed contact whose
+    /// start crosses does not load: its first crossing is named).
     Check {
         /// An OBJ file, a scene file, or a built-in scene's name.
         file: String,

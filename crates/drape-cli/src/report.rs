@@ -214,7 +214,7 @@ impl RunStats {
 }
 
 /// A condition guaranteed contact could not meet, with each vertex named as
-/// its cloth numbers it, and the time [s] it was met.
+/// its cloth numbers it, and `time` [s], the end of the frame it was met in.
 fn unsaved_words(model: &Model, u: drape::contact::Unsaved, time: f64) -> String {
     let vertex = |v: u32| match model.cloth_of_vertex(v) {
         Some((c, local)) => format!("vertex {local} of cloth \"{}\"", model.cloths()[c].name),

@@ -108,6 +108,51 @@ fn check_counts_a_scenes_cloth_in_its_colliders() {
     assert_eq!(o.status.code(), Some(2));
 }
 
+/// A held vertex in a moving ball's way cannot be saved: the run goes on,
+/// and the summary names the first such condition as a user reads the
+/// scene (the vertex as its cloth numbers it, the cloth and the ball by name).
+#[test]
+fn a_held_vertex_driven_into_a_moving_collider_is_named_in_the_summary() {
+    let dir = scratch("unsaved");
+    let scene = r#"
+[simulation]
+fps = 30
+substeps = 80
+frames = 4
+
+[[cloth]]
+name = "sheet"
+grid = { width = 0.5, height = 0.5, nx = 21, ny = 21, origin = [-0.25, 0.0, 0.25], u = [1.0, 0.0, 0.0], v = [0.0, 0.0, -1.0] }
+
+[[cloth.pin]]
+corners = ["i0j0", "iNj0", "i0jN", "iNjN"]
+
+[[cloth.pin]]
+grid = [[10, 10]]
+
+[[collider]]
+name = "ball"
+shape = "sphere"
+radius = 0.08
+pose = { translation = [0.0, -0.2, 0.0] }
+velocity = [0.0, 1.5, 0.0]
+
+[contact]
+mode = "guaranteed"
+"#;
+    std::fs::write(dir.join("held.toml"), scene).unwrap();
+    let o = drape(&dir, &["run", "held.toml", "--out", "out"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = stdout(&o);
+    let line = out.lines().find(|l| l.starts_with("guaranteed contact:")).unwrap_or_else(|| panic!("{out}"));
+    assert!(!line.contains("; 0 conditions"), "{line}");
+    let first = line.split("(the first: ").nth(1).unwrap_or_else(|| panic!("{line}"));
+    let v: u32 = first.strip_prefix("vertex ").and_then(|r| r.split(' ').next()).and_then(|n| n.parse().ok()).unwrap_or_else(|| panic!("{line}"));
+    let (i, j) = (v % 21, v / 21);
+    assert!(i.abs_diff(10) <= 1 && j.abs_diff(10) <= 1, "the held middle (10, 10) or next to it: {line}");
+    assert!(first.contains(" of cloth \"sheet\" and collider \"ball\" by t = "), "{line}");
+}
+
 #[test]
 fn the_committed_torus_mesh_is_what_its_generator_writes() {
     let dir = scratch("torus");

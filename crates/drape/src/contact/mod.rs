@@ -16,7 +16,8 @@
 //!    end in rounds that are each proved free of contact before they are
 //!    taken — listed pairs may close by at most γ = 0.8 of their distance
 //!    through relative motion, unlisted ones cannot meet because their boxes
-//!    are apart, and no triangle comes nearer a collider than a lower bound
+//!    are apart or they are farther apart than their vertices can move within
+//!    them, and no triangle comes nearer a collider than a lower bound
 //!    on its distance allows ([`colliders`]). Vertices cut short stay where
 //!    they got to, with a velocity that agrees with the move.
 //!

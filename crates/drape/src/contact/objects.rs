@@ -3,7 +3,8 @@
 //! the step closer than the thickness to a collider (a rod under a cell, a
 //! box edge across a face) is pushed out to it along the direction that
 //! separated them at the start, with the collider's friction on the
-//! sliding of the contact point relative to the surface.
+//! sliding of the contact point relative to the surface. A point mostly on
+//! pinned or held corners is left to the fail-safe ([`movable`]).
 
 use super::colliders::{Near, Posed, Trees, closest};
 use super::distance::closest_on_triangle;

@@ -122,10 +122,12 @@ pub(crate) fn find(positions: &[Vec3], boxes: &[Aabb], triangles: &[[u32; 3]], e
 }
 
 /// The farthest a vertex at `x` may move within its `b`ox [m]: the distance
-/// to the box's farthest corner, rounded up.
+/// to the box's farthest corner, plus eight units in the last place of the
+/// largest coordinate (a position clamped to the box may round just past it).
 fn reach(x: Vec3, b: &Aabb) -> f64 {
     let (x, lo, hi) = (x.as_dvec3(), b.min.as_dvec3(), b.max.as_dvec3());
-    (hi - x).abs().max((lo - x).abs()).length() * (1.0 + 1e-6)
+    let size = x.abs().max(lo.abs()).max(hi.abs()).max_element();
+    (hi - x).abs().max((lo - x).abs()).length() + 8.0 * f32::EPSILON as f64 * size
 }
 
 #[cfg(test)]
@@ -158,6 +160,12 @@ mod tests {
             };
             vs.iter().flat_map(|&v| (0..8).map(move |k| (corner(v, k) - x(v)).length())).fold(0.0, f64::max)
         };
+        // A vertex anywhere in its box, for pairs left out: they stay apart wherever their vertices go.
+        let mut anywhere = |v: u32| {
+            let b = boxes[v as usize];
+            let t = DVec3::new(rnd() as f64 + 0.5, rnd() as f64 + 0.5, rnd() as f64 + 0.5);
+            b.min.as_dvec3() + (b.max - b.min).as_dvec3() * t
+        };
         let (mut vt, mut ee, mut apart) = (Vec::new(), Vec::new(), 0);
         for p in 0..positions.len() as u32 {
             for (t, tri) in triangles.iter().enumerate() {
@@ -166,6 +174,15 @@ mod tests {
                         vt.push((p, t as u32));
                     } else {
                         apart += 1;
+                        // What leaving it out rests on: the distance falls by at most each
+                        // feature's largest corner move.
+                        let d0 = point_triangle(x(p), corners(&positions, *tri));
+                        for _ in 0..4 {
+                            let (q, u) = (anywhere(p), tri.map(&mut anywhere));
+                            let moved = (0..3).map(|k| u[k].distance(x(tri[k]))).fold(0.0, f64::max);
+                            let d = point_triangle(q, u);
+                            assert!(d > 0.0 && d >= d0 - q.distance(x(p)) - moved - 1e-9, "vertex {p}, triangle {t}: {d} from {d0}");
+                        }
                     }
                 }
             }
@@ -177,6 +194,13 @@ mod tests {
                         ee.push((e as u32, f as u32));
                     } else {
                         apart += 1;
+                        let d0 = segment_segment(x(a), x(b), x(c), x(d));
+                        for _ in 0..4 {
+                            let (pa, pb, pc, pd) = (anywhere(a), anywhere(b), anywhere(c), anywhere(d));
+                            let (m1, m2) = (pa.distance(x(a)).max(pb.distance(x(b))), pc.distance(x(c)).max(pd.distance(x(d))));
+                            let dist = segment_segment(pa, pb, pc, pd);
+                            assert!(dist > 0.0 && dist >= d0 - m1 - m2 - 1e-9, "edges {e} and {f}: {dist} from {d0}");
+                        }
                     }
                 }
             }

@@ -1,7 +1,8 @@
 //! The physical part of guaranteed contact between cloth layers: features
 //! that end a step closer than the thickness are pushed apart to it along
 //! the direction that separated them at the start of the step, with
-//! Coulomb friction on their relative sliding. Positions are corrected
+//! Coulomb friction on their relative sliding (a pair that is mostly pinned
+//! or held is left to the fail-safe). Positions are corrected
 //! (Gauss–Seidel over the pairs in their listed order, so the result does
 //! not depend on the thread count) and the velocities made to agree.
 

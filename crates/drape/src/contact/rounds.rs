@@ -5,7 +5,8 @@
 //! A round wants to move vertex v by `want[v]` along a straight line. Each
 //! vertex gets a box holding every displacement the round may give it (its
 //! start, its wanted end, the cloth's mean displacement, the colliders' own
-//! motion at it), and only features whose boxes overlap can meet
+//! motion at it), and only features whose boxes overlap, and that are no
+//! farther apart than their vertices can move within them, can meet
 //! ([`super::pairs`]). For a listed pair, the gap g along an axis n that
 //! separates it at the round's start falls along straight-line motion by at
 //! most the largest approach along n of a vertex of one feature toward a
@@ -162,7 +163,6 @@ pub(crate) fn run(step: &Step, colliders: &[Posed], trees: &mut Trees, found: (&
     out
 }
 
-/// One round from `s.y` by `s.want`; returns how many free vertices it cut short.
 /// The mass-weighted mean displacement from `a` to `b` of the free vertices.
 pub(crate) fn mean_displacement(mass: &[f32], inv_mass: &[f32], a: &[Vec3], b: &[Vec3]) -> Vec3 {
     let (mut sum, mut total) = (glam::DVec3::ZERO, 0.0f64);

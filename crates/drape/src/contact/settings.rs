@@ -72,7 +72,7 @@ impl ContactSettings {
                 local(cu, *u)
             )));
         }
-        let (reach, closest) = rest_clearance(model, &x, &model.edges);
+        let (reach, closest) = rest_clearance(model, &x, model.edges());
         if self.thickness > 0.5 * closest && closest < reach {
             return Err(p(
                 "thickness",

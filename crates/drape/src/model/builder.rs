@@ -9,7 +9,7 @@ use crate::collide::Collider;
 use crate::error::ModelError;
 use crate::contact::ContactSettings;
 use crate::self_collision::MarbleSettings;
-use crate::topology::{self, Csr, Edges, SpringKind};
+use crate::topology::{self, Csr, SpringKind};
 use glam::Vec3;
 
 /// Collects cloths, forces, colliders and self-collision settings, then
@@ -64,7 +64,7 @@ impl ModelBuilder {
             springs: Springs::default(),
             neighbours: Csr::default(),
             vertex_triangles: Csr::default(),
-            edges: Edges::default(),
+            edges: Default::default(),
             pins: Vec::new(),
             forces: self.forces,
             cloths: Vec::new(),
@@ -86,7 +86,6 @@ impl ModelBuilder {
             n,
             m.triangles.iter().enumerate().flat_map(|(t, tri)| tri.iter().map(move |&v| (v, t as u32))),
         );
-        m.edges = Edges::new(&m.triangles);
         m.inv_mass = m.mass.iter().map(|&w| 1.0 / w).collect();
         let mut owner = vec![u32::MAX; n];
         for (gi, g) in m.pins.iter().enumerate() {

@@ -25,6 +25,7 @@ pub use crate::topology::Csr;
 use crate::topology::Edges;
 use glam::Vec3;
 use std::ops::Range;
+use std::sync::OnceLock;
 
 /// What the model remembers about one cloth.
 #[derive(Debug, Clone, PartialEq)]
@@ -59,8 +60,9 @@ pub struct Model {
     /// For each vertex, the vertices it shares a spring with, sorted.
     pub(crate) neighbours: Csr,
     pub(crate) vertex_triangles: Csr,
-    /// The triangles' unique edges: what the contact and crossing tests walk.
-    pub(crate) edges: Edges,
+    /// The triangles' unique edges, derived on first use (only guaranteed
+    /// contact and the crossing check walk them).
+    pub(crate) edges: OnceLock<Edges>,
     pub(crate) pins: Vec<PinGroup>,
     pub(crate) forces: ForceParams,
     pub(crate) cloths: Vec<ClothInfo>,
@@ -121,7 +123,7 @@ impl Model {
         self.contact.as_ref()
     }
     pub(crate) fn edges(&self) -> &Edges {
-        &self.edges
+        self.edges.get_or_init(|| Edges::new(&self.triangles))
     }
     /// The cloth a model vertex belongs to, and its index within that cloth
     /// (the numbering of the cloth's own mesh or grid); `None` past the last.

@@ -1,5 +1,4 @@
 //! Shared by the render_*.rs tests: running `drape`, scratch folders, pixels.
-#![allow(dead_code)]
 
 use drape_render::{ClothColours, RenderOptions};
 use image::{Rgba, RgbaImage};

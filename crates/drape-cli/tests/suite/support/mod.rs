@@ -1,6 +1,5 @@
 //! Helpers of the command-line tests: run the built `drape` binary in a
 //! fresh scratch folder and look at what it left there.
-#![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

@@ -1,5 +1,4 @@
 //! Scenes and pixel helpers shared by the integration tests.
-#![allow(dead_code)]
 
 use drape::{Model, Vec3};
 use drape_render::gpu::srgb_to_linear;

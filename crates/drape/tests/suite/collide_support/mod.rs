@@ -2,7 +2,6 @@
 //! generator, cloth models over colliders, and geometry oracles written
 //! independently of the library (signed distance functions, brute-force
 //! closest points on triangles, the generalised winding number).
-#![allow(dead_code)]
 
 use drape::collide::{Collider, ColliderMotion, Pose, Response, Shape};
 use drape::*;

@@ -1,5 +1,4 @@
 //! Shared helpers for the core's integration tests.
-#![allow(dead_code)]
 
 use drape::*;
 

@@ -1,8 +1,7 @@
-//! Generators shared by the property tests (tests/prop_*.rs): small random
+//! Generators shared by the property tests (tests/suite/prop_*.rs): small random
 //! cloths (grids, and jittered grids with random diagonals read as general
 //! meshes), parameters in the ranges where the default step is stable, and
 //! random start states.
-#![allow(dead_code)]
 
 use drape::*;
 use proptest::prelude::*;
