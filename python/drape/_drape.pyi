@@ -12,7 +12,7 @@ CHECKPOINT_FILE_NAME: str
 
 _Path = Union[str, "os.PathLike[str]"]
 _Points = npt.NDArray[np.float32]
-_Stats = Dict[str, Union[int, float]]
+_Stats = Dict[str, Union[int, float, str, None]]
 
 
 class SimulationError(RuntimeError):

@@ -132,7 +132,7 @@ impl RunStats {
             let g = &r.guaranteed;
             self.guaranteed_stats.merge(g);
             if self.first_unsaved.is_none() {
-                self.first_unsaved = g.first_unsaved.map(|u| unsaved_words(model, u, state.time));
+                self.first_unsaved = g.first_unsaved.map(|u| format!("{} by t = {:.4} s", u.describe(model), state.time));
             }
             parts.push(format!("pushed: layer pairs {} triangles {}  rounds {}  cut short {}  unsaved {}", g.pushed_pairs, g.pushed_triangles, g.rounds, g.limited, g.unsaved));
         }
@@ -210,21 +210,6 @@ impl RunStats {
             }
         }
         out
-    }
-}
-
-/// A condition guaranteed contact could not meet, with each vertex named as
-/// its cloth numbers it, and `time` [s], the end of the frame it was met in.
-fn unsaved_words(model: &Model, u: drape::contact::Unsaved, time: f64) -> String {
-    let vertex = |v: u32| match model.cloth_of_vertex(v) {
-        Some((c, local)) => format!("vertex {local} of cloth \"{}\"", model.cloths()[c].name),
-        None => format!("vertex {v}"),
-    };
-    match u {
-        drape::contact::Unsaved::Vertices(a, b) => format!("{} and {} by t = {time:.4} s", vertex(a), vertex(b)),
-        drape::contact::Unsaved::Collider { vertex: v, collider } => {
-            format!("{} and collider \"{}\" by t = {time:.4} s", vertex(v), model.colliders()[collider as usize].name())
-        }
     }
 }
 

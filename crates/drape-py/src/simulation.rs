@@ -220,6 +220,7 @@ impl Simulation {
         d.set_item("contact_rounds", r.guaranteed.rounds)?;
         d.set_item("contact_cut_short", r.guaranteed.limited)?;
         d.set_item("contact_unsaved", r.guaranteed.unsaved)?;
+        d.set_item("contact_first_unsaved", r.guaranteed.first_unsaved.map(|u| u.describe(&self.scene.model)))?;
         d.set_item("solve_steps", r.solve.steps)?;
         d.set_item("solve_iterations", r.solve.iterations)?;
         d.set_item("solve_max_residual", r.solve.max_residual)?;
@@ -258,9 +259,11 @@ impl Simulation {
 
     /// The statistics of the last step() or frame() call: contacts (vertices
     /// in contact at the last step), max_penetration [m], still_inside,
-    /// marble_pairs, marble_pairs_left, the implicit solve's steps,
-    /// iterations, max relative residual and unconverged steps, max_strain,
-    /// kinetic_energy [J], frame, time [s], step.
+    /// marble_pairs, marble_pairs_left, guaranteed contact's pairs and
+    /// triangles pushed, rounds, vertices cut short, unsaved conditions and
+    /// the first of them in words (None when there was none), the implicit
+    /// solve's steps, iterations, max relative residual and unconverged
+    /// steps, max_strain, kinetic_energy [J], frame, time [s], step.
     #[getter]
     fn stats(&self, py: Python<'_>) -> PyResult<Py<PyDict>> {
         self.stats_dict(py)

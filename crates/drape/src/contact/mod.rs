@@ -87,6 +87,24 @@ pub enum Unsaved {
     Collider { vertex: u32, collider: u32 },
 }
 
+impl Unsaved {
+    /// In words, as a user reads the scene: each vertex as its cloth numbers
+    /// it, the cloth and the collider by name.
+    pub fn describe(&self, model: &Model) -> String {
+        let vertex = |v: u32| match model.cloth_of_vertex(v) {
+            Some((c, local)) => format!("vertex {local} of cloth \"{}\"", model.cloths()[c].name),
+            None => format!("vertex {v}"),
+        };
+        match *self {
+            Unsaved::Vertices(a, b) => format!("{} and {}", vertex(a), vertex(b)),
+            Unsaved::Collider { vertex: v, collider } => {
+                let name = model.colliders().get(collider as usize).map_or("?", |c| c.name());
+                format!("{} and collider \"{name}\"", vertex(v))
+            }
+        }
+    }
+}
+
 impl GuaranteeStats {
     pub fn merge(&mut self, later: &GuaranteeStats) {
         self.pushed_pairs = self.pushed_pairs.max(later.pushed_pairs);
