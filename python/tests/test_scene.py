@@ -1,5 +1,7 @@
 """Scenes from TOML and from the builder: the same bits, the same checks."""
 
+import pathlib
+
 import numpy as np
 import pytest
 
@@ -127,35 +129,8 @@ def test_guaranteed_contact_refuses_a_thickness_the_cloth_cannot_hold():
         b.build()
 
 
-def test_a_held_vertex_driven_into_a_moving_collider_is_named_in_the_statistics(tmp_path):
-    scene = tmp_path / "held.toml"
-    scene.write_text(
-        """
-[simulation]
-fps = 30
-substeps = 80
-
-[[cloth]]
-name = "sheet"
-grid = { width = 0.5, height = 0.5, nx = 21, ny = 21, origin = [-0.25, 0.0, 0.25], u = [1.0, 0.0, 0.0], v = [0.0, 0.0, -1.0] }
-
-[[cloth.pin]]
-corners = ["i0j0", "iNj0", "i0jN", "iNjN"]
-
-[[cloth.pin]]
-grid = [[10, 10]]
-
-[[collider]]
-name = "ball"
-shape = "sphere"
-radius = 0.08
-pose = { translation = [0.0, -0.2, 0.0] }
-velocity = [0.0, 1.5, 0.0]
-
-[contact]
-mode = "guaranteed"
-"""
-    )
+def test_a_held_vertex_driven_into_a_moving_collider_is_named_in_the_statistics():
+    scene = pathlib.Path(__file__).parents[2] / "tests" / "scenes" / "held_vertex_in_a_rising_ball.toml"
     sim = drape.load_scene(str(scene), threads=1)
     sim.frame()
     assert sim.stats["contact_unsaved"] == 0 and sim.stats["contact_first_unsaved"] is None

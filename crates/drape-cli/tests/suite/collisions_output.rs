@@ -114,34 +114,8 @@ fn check_counts_a_scenes_cloth_in_its_colliders() {
 #[test]
 fn a_held_vertex_driven_into_a_moving_collider_is_named_in_the_summary() {
     let dir = scratch("unsaved");
-    let scene = r#"
-[simulation]
-fps = 30
-substeps = 80
-frames = 4
-
-[[cloth]]
-name = "sheet"
-grid = { width = 0.5, height = 0.5, nx = 21, ny = 21, origin = [-0.25, 0.0, 0.25], u = [1.0, 0.0, 0.0], v = [0.0, 0.0, -1.0] }
-
-[[cloth.pin]]
-corners = ["i0j0", "iNj0", "i0jN", "iNjN"]
-
-[[cloth.pin]]
-grid = [[10, 10]]
-
-[[collider]]
-name = "ball"
-shape = "sphere"
-radius = 0.08
-pose = { translation = [0.0, -0.2, 0.0] }
-velocity = [0.0, 1.5, 0.0]
-
-[contact]
-mode = "guaranteed"
-"#;
-    std::fs::write(dir.join("held.toml"), scene).unwrap();
-    let o = drape(&dir, &["run", "held.toml", "--out", "out"]);
+    let scene = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/scenes/held_vertex_in_a_rising_ball.toml");
+    let o = drape(&dir, &["run", scene.to_str().unwrap(), "--out", "out"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let out = stdout(&o);
     let line = out.lines().find(|l| l.starts_with("guaranteed contact:")).unwrap_or_else(|| panic!("{out}"));
