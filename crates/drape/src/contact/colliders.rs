@@ -384,13 +384,8 @@ mod tests {
     fn bounds_are_below_the_distance_and_positive_outside() {
         let shapes =
             [Shape::Sphere { radius: 0.5 }, Shape::Box { half_extents: Vec3::new(0.5, 0.2, 0.3) }, Shape::Capsule { radius: 0.2, half_height: 0.4 }, Shape::Cylinder { radius: 0.3, half_height: 0.4 }];
-        let mut seed = 7u64;
-        let mut rnd = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut seed = crate::testing::Xorshift32::new(7);
+        let mut rnd = || 2.0 * seed.centred() as f64;
         for shape in &shapes {
             let mut positive = 0;
             for _ in 0..400 {

@@ -189,20 +189,16 @@ fn segment_crosses(a: DVec3, b: DVec3, t: [DVec3; 3]) -> bool {
 mod tests {
     use super::*;
 
-    fn rand(seed: &mut u64) -> f64 {
-        *seed ^= *seed << 13;
-        *seed ^= *seed >> 7;
-        *seed ^= *seed << 17;
-        (*seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-    fn v(seed: &mut u64) -> DVec3 {
-        DVec3::new(rand(seed), rand(seed), rand(seed))
+    use crate::testing::Xorshift32;
+
+    fn v(seed: &mut Xorshift32) -> DVec3 {
+        2.0 * DVec3::new(seed.centred() as f64, seed.centred() as f64, seed.centred() as f64)
     }
 
     /// The closest points are no farther than any sampled pair of points.
     #[test]
     fn distances_are_minima_of_sampled_points() {
-        let mut seed = 0x9e37_79b9_7f4a_7c15;
+        let mut seed = Xorshift32::new(0x9e37_79b9);
         for _ in 0..300 {
             let (t, u) = ([v(&mut seed), v(&mut seed), v(&mut seed)], [v(&mut seed), v(&mut seed), v(&mut seed)]);
             let (a, b, p) = (v(&mut seed), v(&mut seed), v(&mut seed));

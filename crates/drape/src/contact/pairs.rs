@@ -140,11 +140,8 @@ mod tests {
     fn matches_brute_force_on_a_crumpled_sheet() {
         let (nx, ny) = (18u32, 14u32);
         let triangles = crate::model::grid_triangles(nx, ny);
-        let mut seed = 12345u32;
-        let mut rnd = || {
-            seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
-            (seed >> 8) as f32 / (1 << 24) as f32 - 0.5
-        };
+        let mut seed = crate::testing::Xorshift32::new(12345);
+        let mut rnd = || seed.centred();
         let positions: Vec<Vec3> = (0..nx * ny).map(|i| Vec3::new((i % nx) as f32 * 0.1, 0.3 * rnd(), (i / nx) as f32 * 0.1) + 0.03 * Vec3::new(rnd(), rnd(), rnd())).collect();
         let boxes: Vec<Aabb> = positions.iter().map(|&x| Aabb::of(&[x, x + 0.12 * Vec3::new(rnd(), rnd(), rnd())])).collect();
         let edges = Edges::new(&triangles);

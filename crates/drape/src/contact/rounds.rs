@@ -393,11 +393,8 @@ mod tests {
     use super::*;
     use crate::collide::{Collider, Pose, Response, Shape};
 
-    fn rng(seed: &mut u64) -> f32 {
-        *seed ^= *seed << 13;
-        *seed ^= *seed >> 7;
-        *seed ^= *seed << 17;
-        (*seed >> 40) as f32 / (1u64 << 24) as f32 - 0.5
+    fn rng(seed: &mut crate::testing::Xorshift32) -> f32 {
+        seed.centred()
     }
 
     /// Random wishes, however large, never carry the sheet through itself or
@@ -416,7 +413,7 @@ mod tests {
         let (nx, ny) = (12u32, 12u32);
         let triangles = crate::model::grid_triangles(nx, ny);
         let edges = Edges::new(&triangles);
-        let mut seed = 0x1234_5678_9abc_def1u64;
+        let mut seed = crate::testing::Xorshift32::new(0x1234_5678);
         for (k, (shape, pose)) in shapes.iter().enumerate() {
             let collider = Collider::fixed("c", shape.clone(), *pose, Response::Slide, "collider[0]").unwrap();
             for trial in 0..6 {
