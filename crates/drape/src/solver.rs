@@ -204,7 +204,15 @@ impl Solver {
         let contacts = ContactQuery::new(model, control, t0, t1, passes);
         laps.lap(&mut profile.setup);
 
-        let step = Step { model, inv_mass, t0, dt, contacts: contacts.as_ref(), max_stretch: stretch_due.then_some(self.settings.max_stretch) };
+        // An implicit step holds the cloth on what guaranteed contact keeps it off.
+        let resting = match (model.contact(), &contacts) {
+            (Some(settings), Some(q)) if self.settings.integrator.is_implicit() => Some(self.guaranteed.resting(model, settings, q, inv_mass, state, dt)),
+            _ => None,
+        };
+        if resting.is_some() {
+            laps.lap(&mut profile.guaranteed_contact);
+        }
+        let step = Step { model, inv_mass, t0, dt, contacts: contacts.as_ref(), resting, max_stretch: stretch_due.then_some(self.settings.max_stretch) };
         let mut advanced = self.stepper.advance(&step, state, &mut self.start);
         // Written back after integrating, so every integrator leaves them exactly on target.
         let mut kinematic_finite = true;

@@ -50,7 +50,7 @@ mod settings;
 
 pub use settings::{ContactSettings, MAX_PASSES};
 
-use crate::collide::ContactQuery;
+use crate::collide::{ContactQuery, Touch};
 use crate::intersect::bvh::Aabb;
 use crate::model::Model;
 use crate::state::State;
@@ -127,6 +127,19 @@ pub struct Workspace {
     proximity: proximity::Scratch,
     objects: objects::Scratch,
     rounds: rounds::Scratch,
+    resting: Vec<Option<Touch>>,
+}
+
+impl Workspace {
+    /// Per vertex, the collider surface that a cloth triangle of it rests on
+    /// at the start of the step (`state`), carried over the step of `dt`
+    /// seconds, for an implicit integrator to hold it along
+    /// ([`objects::resting`]); `inv_mass` is 0 for pinned and held vertices.
+    pub(crate) fn resting(&mut self, model: &Model, settings: &ContactSettings, contacts: &ContactQuery, inv_mass: &[f32], state: &State, dt: f32) -> &[Option<Touch>] {
+        let posed: Vec<Posed> = contacts.posed().map(|(index, collider, from, to, response)| Posed { index, collider, from, to, response }).collect();
+        objects::resting(&posed, &mut self.trees, model.triangles(), inv_mass, &state.positions, settings.thickness, dt, &mut self.objects, &mut self.resting);
+        &self.resting
+    }
 }
 
 /// The two stages on the end-of-step `state`; `start` holds the positions

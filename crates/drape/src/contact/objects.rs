@@ -4,12 +4,15 @@
 //! box edge across a face) is pushed out to it along the direction that
 //! separated them at the start, with the collider's friction on the
 //! sliding of the contact point relative to the surface. A point mostly on
-//! pinned or held corners is left to the fail-safe ([`movable`]).
+//! pinned or held corners is left to the fail-safe ([`movable`]). An
+//! implicit step learns beforehand which triangles rest on a collider
+//! ([`resting`]), so that its solve holds them there.
 
 use super::colliders::{Near, Posed, Trees, closest};
 use super::distance::closest_on_triangle;
 use super::pairs::corners;
-use crate::collide::Response;
+use crate::collide::{self, Response};
+use crate::intersect::bvh::Bvh;
 use glam::Vec3;
 
 /// One triangle near one collider: the corners' weights of the contact
@@ -32,6 +35,8 @@ struct Touch {
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Scratch {
     touches: Vec<Touch>,
+    /// Per vertex: the weight of its contact in [`resting`].
+    weight: Vec<f32>,
 }
 
 /// Pushes out the triangles that end closer than `thickness` [m] to a
@@ -62,28 +67,14 @@ pub(crate) fn resolve(
         };
         for &tri in triangles {
             let (a, b) = (tri.map(|v| start[v as usize]), tri.map(|v| x[v as usize]));
+            if !b.iter().all(|p| p.is_finite()) {
+                continue;
+            }
             let motion = (0..3).map(|i| a[i].distance(b[i])).fold(0.0f32, f32::max);
-            let reach = thickness + motion;
-            if !near.within(&a, reach) || !(a.iter().all(|p| p.is_finite()) && b.iter().all(|p| p.is_finite())) {
-                continue;
-            }
-            let local = corners(start, tri).map(|p| c.from.inverse_transform_point(p.as_vec3()).as_dvec3());
-            let Some((q, on_surface)) = closest(shape, tree, local, reach) else { continue };
-            let d = q.distance(on_surface);
-            if !(d > 0.0 && d < reach as f64) {
-                continue;
-            }
-            let w = closest_on_triangle(q, local).1.map(|w| w as f32);
-            if w.iter().any(|&x| x >= 0.999) {
-                continue; // a corner: the vertex response has it
-            }
-            let n = c.to.rotation * ((q - on_surface) / d).as_vec3();
-            let sl = on_surface.as_vec3();
-            if !movable(&w, &tri, inv_mass) {
-                continue;
-            }
-            let denom = (0..3).map(|k| w[k] * w[k] * inv_mass[tri[k] as usize]).sum();
-            s.touches.push(Touch { tri, w, n, s0: c.from.transform_point(sl), s1: c.to.transform_point(sl), mu, denom, pushed: 0.0 });
+            let Some(t) = touch(c, tree, &near, start, tri, thickness + motion, inv_mass) else { continue };
+            let denom = (0..3).map(|k| t.w[k] * t.w[k] * inv_mass[tri[k] as usize]).sum();
+            let (s0, s1) = (c.from.transform_point(t.surface), c.to.transform_point(t.surface));
+            s.touches.push(Touch { tri, w: t.w, n: c.to.rotation * t.normal, s0, s1, mu, denom, pushed: 0.0 });
         }
     }
     let im = |v: u32| inv_mass[v as usize];
@@ -117,6 +108,76 @@ pub(crate) fn resolve(
         }
     }
     count
+}
+
+/// The closest point of a triangle to a collider, in the collider's frame
+/// at the start of the step.
+struct Closest {
+    /// The corners' weights of the triangle's point.
+    w: [f32; 3],
+    /// The unit direction from the surface to the triangle.
+    normal: Vec3,
+    surface: Vec3,
+}
+
+/// Where the triangle `tri` at `x` comes within `reach` [m] of the collider
+/// `c` (posed at the step's start) with a point that is not a corner (the
+/// vertex response has those) and can be moved ([`movable`]).
+fn touch(c: &Posed, tree: Option<&Bvh>, near: &Near, x: &[Vec3], tri: [u32; 3], reach: f32, inv_mass: &[f32]) -> Option<Closest> {
+    let a = tri.map(|v| x[v as usize]);
+    if !near.within(&a, reach) || !a.iter().all(|p| p.is_finite()) {
+        return None;
+    }
+    let local = corners(x, tri).map(|p| c.from.inverse_transform_point(p.as_vec3()).as_dvec3());
+    let (q, on_surface) = closest(c.collider.shape(), tree, local, reach)?;
+    let d = q.distance(on_surface);
+    if !(d > 0.0 && d < reach as f64) {
+        return None;
+    }
+    let w = closest_on_triangle(q, local).1.map(|w| w as f32);
+    if w.iter().any(|&x| x >= 0.999) || !movable(&w, &tri, inv_mass) {
+        return None;
+    }
+    Some(Closest { w, normal: ((q - on_surface) / d).as_vec3(), surface: on_surface.as_vec3() })
+}
+
+/// How much farther than the thickness a triangle still rests on a collider
+/// at the start of a step, as a fraction of the thickness: the push leaves
+/// it at the thickness along the normal it had, a little farther where it
+/// turns about an edge; a held triangle hovers at most this much higher.
+const RESTING_MARGIN: f32 = 0.25;
+
+/// The colliders that cloth triangles rest on at the start of a step (`x`):
+/// for each free vertex that carries at least a quarter of such a triangle's
+/// contact point, the surface at that point carried over the step of `dt`
+/// seconds (the most heavily weighted contact when there are several). An
+/// implicit integrator holds these along their normals when they press in,
+/// as it holds the vertices resting on a surface; without this, each step's
+/// solve pulls a cloth lying over an edge into the collider and the push
+/// throws it back out, stretching the cloth a little more every step.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn resting(colliders: &[Posed], trees: &mut Trees, triangles: &[[u32; 3]], inv_mass: &[f32], x: &[Vec3], thickness: f32, dt: f32, s: &mut Scratch, out: &mut Vec<Option<collide::Touch>>) {
+    out.clear();
+    out.resize(x.len(), None);
+    s.weight.clear();
+    s.weight.resize(x.len(), 0.0);
+    let reach = thickness * (1.0 + RESTING_MARGIN);
+    for c in colliders {
+        let tree = trees.get(c.index, c.collider.shape());
+        let near = Near::new(c.collider.shape(), &c.from);
+        for &tri in triangles {
+            let Some(t) = touch(c, tree, &near, x, tri, reach, inv_mass) else { continue };
+            let (s0, s1) = (c.from.transform_point(t.surface), c.to.transform_point(t.surface));
+            let surface = collide::Touch { normal: c.to.rotation * t.normal, velocity: (s1 - s0) / dt, response: c.response };
+            for k in 0..3 {
+                let v = tri[k] as usize;
+                if t.w[k] >= 0.25 && t.w[k] > s.weight[v] && inv_mass[v] != 0.0 {
+                    s.weight[v] = t.w[k];
+                    out[v] = Some(surface);
+                }
+            }
+        }
+    }
 }
 
 /// Whether a contact point with corner weights `w` on `vertices` can be

@@ -16,7 +16,7 @@ mod position_verlet;
 mod rk4;
 mod symplectic_euler;
 
-use crate::collide::{ContactQuery, ContactStats};
+use crate::collide::{ContactQuery, ContactStats, Touch};
 use crate::forces::{ForceLayout, Forces, Inputs};
 use crate::guard::Checked;
 use crate::model::Model;
@@ -162,6 +162,9 @@ pub(crate) struct Step<'a> {
     pub dt: f32,
     /// The cloth–object collisions of the step, `None` when none is in force.
     pub contacts: Option<&'a ContactQuery<'a>>,
+    /// Per vertex, the collider surface a cloth triangle of it rests on
+    /// (guaranteed contact, for an implicit step), `None` when not computed.
+    pub resting: Option<&'a [Option<Touch>]>,
     /// Given when the guard is due to check the springs of the start-of-step
     /// positions: the stretch limit, for a stepper that checks them on the way.
     pub max_stretch: Option<f32>,

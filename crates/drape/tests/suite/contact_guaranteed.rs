@@ -126,3 +126,46 @@ fn a_held_vertex_in_a_moving_colliders_way_is_reported_and_the_run_goes_on() {
     assert!(m.rest_positions()[v as usize].length() < 0.04, "the named vertex is the held middle or next to it: {v}");
     assert_eq!(state.positions[10 * 21 + 10], Vec3::ZERO, "the held vertex stays held");
 }
+
+/// A cloth over the corner of a box, three quarters of it hanging off two
+/// edges, with guaranteed contact, for 2 s in steps of `dt` [s] by
+/// `integrator`; after every step no cloth edge is in the box and no vertex
+/// inside it. Returns the largest strain over the second second, and the
+/// elastic energy [J] at 1 s and at 2 s.
+fn over_a_box_corner(integrator: &str, dt: f32) -> (f32, f64, f64) {
+    use drape::collide::{Collider, Pose, Response, Shape};
+    let mut g = GridSpec::new(0.4, 0.4, 17, 17);
+    g.origin = Vec3::new(-0.2, 0.103, 0.2);
+    let top = Pose::at(Vec3::new(-0.2, 0.0, -0.2));
+    let table = Collider::fixed("table", Shape::Box { half_extents: Vec3::new(0.2, 0.1, 0.2) }, top, Response::Friction(0.5), "collider[0]").unwrap();
+    let m = guaranteed(ModelBuilder::new().cloth(ClothSpec::grid(g)).collider(table), 1e-3);
+    let settings = SolverSettings { integrator: Integrator::parse(integrator).unwrap(), ..SolverSettings::default() };
+    let (mut state, mut solver) = (State::new(&m), Solver::new(&m, settings));
+    let (steps, mut strain, mut energy) = ((2.0 / dt).round() as u32, 0.0f32, [0.0; 2]);
+    for s in 1..=steps {
+        solver.step(&m, &mut state, &Control::NONE, dt).unwrap();
+        let crossings = intersect::count_collider_crossings(&m, &state.positions, state.time);
+        let inside = state.positions.iter().filter(|x| m.colliders()[0].penetration(**x, state.time) > 0.0).count();
+        assert_eq!((crossings, inside), (0, 0), "{integrator}, step {s}: edges and vertices in the box");
+        if 2 * s > steps {
+            strain = strain.max(state.max_strain(&m));
+        }
+        if s % (steps / 2) == 0 {
+            energy[(2 * s / steps - 1) as usize] = state.spring_energy(&m);
+        }
+    }
+    (strain, energy[0], energy[1])
+}
+
+/// Backward Euler at 1/240 s holds the cloth on the edges that guaranteed
+/// contact keeps it off, so it settles over them as the explicit step does
+/// at 1/2400 s (without the hold, each solve pulls the cloth into the box and
+/// the push throws it back out: it hung at 35 % strain), and it stores no
+/// more elastic energy as it lies there.
+#[test]
+fn a_cloth_over_a_box_corner_at_frame_steps_settles_as_with_short_explicit_steps() {
+    let (strain, at_1s, at_2s) = over_a_box_corner("backward-euler", 1.0 / 240.0);
+    let (explicit, ..) = over_a_box_corner("symplectic-euler", 1.0 / 2400.0);
+    assert!(strain < explicit + 0.02, "largest strain over the second second {strain}, explicitly {explicit}");
+    assert!(at_2s <= 1.2 * at_1s, "elastic energy {at_1s} J at 1 s, {at_2s} J at 2 s");
+}

@@ -15,7 +15,9 @@
 //! Δv = 0, their velocity over the step being set by the solver beforehand.
 //! A free vertex resting on a collider at the start of the step and pressed
 //! into it is a filtered constraint too (Baraff & Witkin's §5): its normal
-//! velocity is the surface's, so the springs around it see it held up;
+//! velocity is the surface's, so the springs around it see it held up (with
+//! guaranteed contact, so is a vertex whose triangle rests on a collider's
+//! edge or corner, along that contact's normal);
 //! after the solve its tangential velocity is slowed by its collider's
 //! response, Coulomb friction bounded by the normal impulse the constraint
 //! applied, and where that holds it, the step is solved again with it held
@@ -160,7 +162,7 @@ impl TimeStepper for BackwardEuler {
         let [bb, mm] = self.sums();
         let mut held = 0;
         if let Some(query) = step.contacts {
-            parallel::for_each_item(&mut self.rows, |_, r| r.find_contacts(model, query, h, x, v, f0));
+            parallel::for_each_item(&mut self.rows, |_, r| r.find_contacts(model, query, step.resting, h, x, v, f0));
             held = self.rows.iter().map(|r| r.contacts).sum();
         }
         if self.multigrid.active() {
@@ -232,7 +234,7 @@ mod tests {
         let settings = SolverSettings { implicit: ImplicitSettings { tolerance: 1e-6, max_iterations: 5000 }, ..SolverSettings::default() };
         let dt = 1.0 / 30.0;
         let contacts = ContactQuery::new(&model, &Control::NONE, 0.0, dt as f64, 4);
-        let step = Step { model: &model, inv_mass: model.inv_mass(), t0: 0.0, dt, contacts: contacts.as_ref(), max_stretch: None };
+        let step = Step { model: &model, inv_mass: model.inv_mass(), t0: 0.0, dt, contacts: contacts.as_ref(), resting: None, max_stretch: None };
         let run = |jacobi: bool| {
             let mut be = BackwardEuler::new(&model, &settings);
             if jacobi {

@@ -239,16 +239,17 @@ impl Rows {
     }
 
     /// Finds the free vertices that rest on a surface at the start of the
-    /// step (within [`CONTACT_MARGIN`]) and that their start-of-step forces
-    /// `f` [N] and velocities `v` would push into it; counts them.
-    pub fn find_contacts(&mut self, model: &Model, query: &ContactQuery, h: f32, x: &[Vec3], v: &[Vec3], f: &[Vec3]) {
+    /// step (within [`CONTACT_MARGIN`], or through a triangle of theirs,
+    /// `resting`) and that their start-of-step forces `f` [N] and
+    /// velocities `v` would push into it; counts them.
+    pub fn find_contacts(&mut self, model: &Model, query: &ContactQuery, resting: Option<&[Option<Touch>]>, h: f32, x: &[Vec3], v: &[Vec3], f: &[Vec3]) {
         let mut count = 0;
         for r in 0..self.len() {
             let i = self.first + r;
             if !self.free[r] {
                 continue;
             }
-            if let Some(t) = query.touching(x[i], CONTACT_MARGIN) {
+            if let Some(t) = query.touching(x[i], CONTACT_MARGIN).or_else(|| resting.and_then(|r| r[i])) {
                 let pushed = v[i] + (h / model.mass()[i]) * f[i] - t.velocity;
                 if t.normal.dot(pushed) < 0.0 {
                     self.contact[r] = Some(t);
