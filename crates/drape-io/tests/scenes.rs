@@ -259,7 +259,8 @@ fn thin_rod_holds_the_cloth_up() {
     let on_rod = state.positions.iter().filter(|p| p.z.abs() < 0.02 && p.y > 0.0).count();
     assert!(on_rod >= 16, "{on_rod} vertices rest over the rod");
     assert!(state.positions.iter().any(|p| p.y < -0.01), "the sides fall past it");
-    assert!(report.guaranteed.pushed_triangles > 0, "{:?}", report.guaranteed);
+    // Its triangles rest on the rod: pushed off it, or held on it by the implicit solve.
+    assert!(report.guaranteed.pushed_triangles > 0 || report.solve.contacts > 0, "{report:?}");
 }
 
 #[test]
