@@ -59,7 +59,7 @@ impl Session<'_> {
         let progress = Progress::resumed(at as u64, run.frames as u64, self.quiet);
         let mut stats = RunStats::new(model, &state, run.check_intersections);
         if at > 0 {
-            stats.continue_from(at, before);
+            stats.continue_from(model, at, before);
         }
         let first_step = state.step;
         let checkpoint = |out: &mut OutputDir, frame: u32, state: &State, exporter: &dyn Exporter, totals: &RunTotals| {
@@ -76,7 +76,7 @@ impl Session<'_> {
             out.write(CHECKPOINT_FILE_NAME, |w| view.write(w))
         };
         if self.interrupt.requested() && at < run.frames {
-            checkpoint(self.out, at, &state, exporter.as_ref(), &stats.totals())?;
+            checkpoint(self.out, at, &state, exporter.as_ref(), &stats.totals)?;
             return Ok(Outcome::Interrupted { frame: at });
         }
         for frame in at + 1..=run.frames {
@@ -96,12 +96,12 @@ impl Session<'_> {
             let every = run.checkpoint_every;
             let due = every > 0 && (frame % every == 0 || frame == run.frames);
             if due {
-                checkpoint(self.out, frame, &state, exporter.as_ref(), &stats.totals())?;
+                checkpoint(self.out, frame, &state, exporter.as_ref(), &stats.totals)?;
             }
             if self.interrupt.requested() && frame < run.frames {
                 progress.finish();
                 if !due {
-                    checkpoint(self.out, frame, &state, exporter.as_ref(), &stats.totals())?;
+                    checkpoint(self.out, frame, &state, exporter.as_ref(), &stats.totals)?;
                 }
                 return Ok(Outcome::Interrupted { frame });
             }

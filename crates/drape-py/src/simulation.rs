@@ -67,7 +67,7 @@ impl Simulation {
             None => MarbleSettings::default().validated(&scene.model).map_err(|e| e.to_string()),
         };
         let control = Py::new(py, Control::for_model(&scene.model))?;
-        let totals = RunTotals { max_strain: state.max_strain(&scene.model), ..RunTotals::default() };
+        let totals = RunTotals::new(&scene.model, &state);
         let scene_frames = scene.timing.frames;
         Ok(Simulation {
             positions: state.positions.clone().into_boxed_slice(),
@@ -197,12 +197,7 @@ impl Simulation {
     }
 
     fn count_frame(&mut self) {
-        let (t, r, model) = (&mut self.totals, &self.last, &self.scene.model);
-        t.max_strain = t.max_strain.max(self.state.max_strain(model));
-        t.max_contacts = t.max_contacts.max(r.contacts.contacts);
-        t.max_penetration = t.max_penetration.max(r.contacts.max_penetration);
-        t.max_still_inside = t.max_still_inside.max(r.contacts.still_inside);
-        t.max_marble_pairs = t.max_marble_pairs.max(r.marbles.overlapping_pairs);
+        self.totals.record(&self.scene.model, &self.state, &self.last);
     }
 
     fn stats_dict(&self, py: Python<'_>) -> PyResult<Py<PyDict>> {
@@ -269,8 +264,15 @@ impl Simulation {
         self.stats_dict(py)
     }
 
-    /// Maxima over the frames so far (as the CLI's summary): max_strain,
-    /// max_contacts, max_penetration [m], max_still_inside, max_marble_pairs.
+    /// Totals over the frames so far (as the CLI's summary, and kept by a
+    /// checkpoint): max_strain, max_contacts, max_penetration [m],
+    /// max_still_inside, max_marble_pairs; the implicit solve's steps,
+    /// iterations, most iterations of a step, largest residual and
+    /// unconverged steps; guaranteed contact's most pairs and triangles
+    /// pushed, rounds and vertices cut short in a step, its unsaved
+    /// conditions and the first of them in words (None when there was
+    /// none); counted_from, the first frame the solve and guaranteed-contact
+    /// figures cover (0 unless resumed from an older checkpoint).
     #[getter]
     fn totals(&self, py: Python<'_>) -> PyResult<Py<PyDict>> {
         let (t, d) = (&self.totals, PyDict::new(py));
@@ -279,6 +281,19 @@ impl Simulation {
         d.set_item("max_penetration", t.max_penetration)?;
         d.set_item("max_still_inside", t.max_still_inside)?;
         d.set_item("max_marble_pairs", t.max_marble_pairs)?;
+        d.set_item("solve_steps", t.solve.steps)?;
+        d.set_item("solve_iterations", t.solve.iterations)?;
+        d.set_item("solve_max_iterations", t.solve.max_iterations)?;
+        d.set_item("solve_max_residual", t.solve.max_residual)?;
+        d.set_item("solve_unconverged", t.solve.unconverged)?;
+        let g = &t.guaranteed;
+        d.set_item("contact_pairs_pushed", g.pushed_pairs)?;
+        d.set_item("contact_triangles_pushed", g.pushed_triangles)?;
+        d.set_item("contact_rounds", g.rounds)?;
+        d.set_item("contact_cut_short", g.limited)?;
+        d.set_item("contact_unsaved", g.unsaved)?;
+        d.set_item("contact_first_unsaved", t.first_unsaved(&self.scene.model))?;
+        d.set_item("counted_from", t.counted_from)?;
         Ok(d.unbind())
     }
 

@@ -118,6 +118,29 @@ fn a_resumed_runs_summary_covers_every_frame() {
     assert_same_frames(&dir.join("straight"), &dir.join("split"), 60, "obj");
 }
 
+/// The solve, guaranteed-contact and collider-crossing lines of a resumed
+/// run's summary are those of the straight run too, the first unmet
+/// condition included: a held vertex in a rising ball's way (explicit), and
+/// the thin rod (backward Euler).
+#[test]
+fn a_resumed_runs_contact_and_solve_figures_cover_every_frame() {
+    let dir = scratch("resume-contact");
+    let lines = |o: &std::process::Output| -> Vec<String> {
+        stdout(o).lines().filter(|l| ["linear solve:", "guaranteed contact:", "cloth edges inside colliders"].iter().any(|p| l.starts_with(p))).map(str::to_string).collect()
+    };
+    let held = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/scenes/held_vertex_in_a_rising_ball.toml");
+    for (scene, name, count) in [(held.to_str().unwrap(), "held", 2), ("thin-rod", "rod", 3)] {
+        let straight = drape(&dir, &["run", scene, "--frames", "4", "--check-intersections", "--out", &format!("{name}-straight")]);
+        ok(&straight);
+        let want = lines(&straight);
+        assert_eq!(want.len(), count, "{}", stdout(&straight));
+        ok(&drape(&dir, &["run", scene, "--frames", "3", "--check-intersections", "--checkpoint-every", "3", "--out", &format!("{name}-split"), "-q"]));
+        let o = drape(&dir, &["resume", &format!("{name}-split"), "--frames", "4"]);
+        ok(&o);
+        assert_eq!(lines(&o), want, "resumed:\n{}\nstraight:\n{}", stdout(&o), stdout(&straight));
+    }
+}
+
 #[test]
 fn a_glb_of_a_mesh_cloth_resumes_to_the_same_bytes_without_its_files() {
     let dir = scratch("resume-glb");
@@ -160,10 +183,10 @@ fn corrupt_truncated_foreign_and_other_version_checkpoints_are_refused() {
     let mut flipped = good.clone();
     flipped[good.len() - 20] ^= 0x10;
     assert_eq!(resume_fails(&dir, &flipped), "error: o/checkpoint.drape: corrupt: its content does not match its checksum\n");
-    let mut v3 = good.clone();
-    v3[8] = 3;
-    let e = resume_fails(&dir, &v3);
-    assert!(e.starts_with("error: o/checkpoint.drape: checkpoint format version 3, but this drape ("), "{e}");
+    let mut later = good.clone();
+    later[8] = 4;
+    let e = resume_fails(&dir, &later);
+    assert!(e.starts_with("error: o/checkpoint.drape: checkpoint format version 4, but this drape ("), "{e}");
     let e = resume_fails(&dir, b"[[cloth]]\n");
     assert_eq!(e, "error: o/checkpoint.drape: not a drape checkpoint (it does not start with `DRAPECKP`)\n");
     // A well-formed checkpoint whose model is not what this drape builds.

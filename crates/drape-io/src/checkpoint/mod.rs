@@ -1,14 +1,14 @@
 //! Checkpoints: the full state of a run, written atomically into its output
 //! folder, from which `drape resume` continues bit-for-bit.
 //!
-//! # Format (version 2; version 1 is read too)
+//! # Format (version 3; versions 1 and 2 are read too)
 //!
 //! A binary file, little-endian throughout:
 //!
 //! | bytes | content |
 //! |---|---|
 //! | 8 | magic `DRAPECKP` |
-//! | 4 | format version, `u32` (2; 1 for a file without run totals) |
+//! | 4 | format version, `u32` (3; 1 for a file without run totals) |
 //! | 8 | payload length in bytes, `u64` |
 //! | payload | see below |
 //! | 8 | FNV-1a 64 hash of the payload, `u64` |
@@ -22,9 +22,17 @@
 //! the frame the state is at (`u32`); the state: time (`f64`), step (`u64`),
 //! vertex count n (`u64`), n positions and n velocities (3 × `f32` each);
 //! the frames an exporter keeps in memory (the GLB's: `u64` count, then n
-//! positions per frame); version 2 only, the run's totals so far
+//! positions per frame); from version 2, the run's totals so far
 //! ([`RunTotals`]: strain and penetration as `f32` bits in a `u32`, the
-//! counts as `u32`, the self-intersection maximum and its frame as `u64`).
+//! counts as `u32`, the self-intersection maximum and its frame as `u64`);
+//! from version 3, after those: the collider-crossing maximum and its frame
+//! (`u64` each); the linear solves' steps, most iterations, largest
+//! residual (`f32` bits), unconverged steps and most held contacts (`u32`
+//! each) and iterations (`u64`); guaranteed contact's most pushed pairs,
+//! pushed triangles, rounds and vertices cut short and its unmet conditions
+//! (`u32` each), the first of these (`u8` kind: 0 none, 1 two vertices, 2 a
+//! vertex and a collider; then two `u32`) and its frame's time (`f64`); the
+//! first frame those figures cover (`u32`).
 //!
 //! Every count is checked against the bytes left before anything is
 //! allocated, so a corrupt file is an error, never a huge allocation.
@@ -48,8 +56,8 @@ use thiserror::Error;
 pub const CHECKPOINT_FILE_NAME: &str = "checkpoint.drape";
 /// The first 8 bytes of every checkpoint.
 pub const MAGIC: &[u8; 8] = b"DRAPECKP";
-/// The format version this drape writes (a checkpoint with run totals).
-pub const VERSION: u32 = 2;
+/// The format version this drape writes (a checkpoint with every run total).
+pub const VERSION: u32 = 3;
 /// The oldest format version this drape reads (no run totals).
 pub const OLDEST_VERSION: u32 = 1;
 
@@ -126,7 +134,7 @@ pub struct CheckpointView<'a> {
     pub frame: u32,
     pub state: &'a State,
     pub kept_frames: &'a [Vec<Vec3>],
-    /// Written as version 2 with them, as version 1 without.
+    /// Written as the current version with them, as version 1 without.
     pub totals: Option<&'a RunTotals>,
 }
 
@@ -276,7 +284,7 @@ impl Checkpoint {
         let velocities = d.vec3s(n, "the velocities")?;
         let k = d.count(n.saturating_mul(12), "the kept frames")?;
         let kept_frames = (0..k).map(|_| d.vec3s(n, "the kept frames")).collect::<Result<Vec<_>, _>>()?;
-        let totals = if version >= 2 { Some(RunTotals::decode(d)?) } else { None };
+        let totals = if version >= 2 { Some(RunTotals::decode(d, version, frame)?) } else { None };
         if d.remaining() != 0 {
             return Err(CheckpointError::Invalid(format!("{} unread bytes at the end of the data", d.remaining())));
         }

@@ -10,9 +10,35 @@ fn sample() -> Checkpoint {
         frame: 50,
         state: State { positions: p.clone(), velocities: vec![Vec3::X, Vec3::new(1e-30, 5.0, -7.0)], time: 50.0 / 30.0, step: 4000 },
         kept_frames: vec![p.clone(), p],
-        totals: Some(RunTotals { max_strain: 0.25, max_contacts: 7, max_penetration: 3.5e-3, max_still_inside: 0, max_marble_pairs: 12, max_intersections: 3, max_intersections_frame: 41 }),
+        totals: Some(RunTotals {
+            max_strain: 0.25,
+            max_contacts: 7,
+            max_penetration: 3.5e-3,
+            max_still_inside: 0,
+            max_marble_pairs: 12,
+            max_intersections: 3,
+            max_intersections_frame: 41,
+            max_crossings: 2,
+            max_crossings_frame: 44,
+            solve: drape::SolveStats { steps: 400, iterations: 12_345, max_iterations: 61, max_residual: 9.5e-4, unconverged: 1, contacts: 33 },
+            guaranteed: drape::contact::GuaranteeStats {
+                pushed_pairs: 5,
+                pushed_triangles: 6,
+                rounds: 3,
+                limited: 8,
+                unsaved: 2,
+                first_unsaved: Some(drape::contact::Unsaved::Collider { vertex: 1, collider: 0 }),
+            },
+            first_unsaved_time: 0.7,
+            counted_from: 10,
+        }),
     }
 }
+
+/// Bytes of the run totals in the current version: the seven of version 2
+/// (five of 4 bytes, two of 8), then two of 8, five of 4 and one of 8 (the
+/// solves), five of 4, 1 + 4 + 4 and 8 (guaranteed contact), 4.
+const TOTALS_BYTES: usize = 36 + 16 + 28 + 20 + 9 + 8 + 4;
 
 fn bytes(c: &Checkpoint) -> Vec<u8> {
     let mut b = Vec::new();
@@ -62,11 +88,11 @@ fn every_flipped_byte_is_an_error() {
 #[test]
 fn other_versions_and_other_files_are_named() {
     let mut b = bytes(&sample());
-    b[8..12].copy_from_slice(&3u32.to_le_bytes());
+    b[8..12].copy_from_slice(&(VERSION + 1).to_le_bytes());
     let e = Checkpoint::read(&b).unwrap_err();
-    assert_eq!(e, CheckpointError::Version { found: 3 });
-    assert!(e.to_string().starts_with("checkpoint format version 3, but this drape ("), "{e}");
-    assert!(e.to_string().contains("reads versions 1 to 2"), "{e}");
+    assert_eq!(e, CheckpointError::Version { found: VERSION + 1 });
+    assert!(e.to_string().starts_with(&format!("checkpoint format version {}, but this drape (", VERSION + 1)), "{e}");
+    assert!(e.to_string().contains(&format!("reads versions 1 to {VERSION}")), "{e}");
     assert_eq!(Checkpoint::read(b"v 0 0 0\nf 1 2 3\n").unwrap_err(), CheckpointError::NotACheckpoint);
 }
 
@@ -105,9 +131,9 @@ fn fuzz_checkpoint_read_flag_byte_other_than_0_or_1_is_invalid() {
     let c = sample();
     let b = bytes(&c);
     // The flag is the byte before the 4-byte frame index that precedes time,
-    // step and count, the state, the kept frames and the 36 bytes of run totals.
+    // step and count, the state, the kept frames and the run totals.
     let n = c.state.positions.len();
-    let tail = 4 + 8 + 8 + 8 + 24 * n + 8 + 12 * n * c.kept_frames.len() + 36 + 8;
+    let tail = 4 + 8 + 8 + 8 + 24 * n + 8 + 12 * n * c.kept_frames.len() + TOTALS_BYTES + 8;
     let at = b.len() - tail - 1;
     assert_eq!(b[at], 1, "the flag of the sample is set");
     let mut payload = b[20..b.len() - 8].to_vec();
@@ -120,11 +146,26 @@ fn fuzz_checkpoint_read_flag_byte_other_than_0_or_1_is_invalid() {
     assert_eq!(Checkpoint::read(&framed).unwrap_err(), CheckpointError::Invalid("the self-intersection flag is 255, not 0 or 1".into()));
 }
 
+/// The payload of `b` under a header of `version` with `cut` bytes fewer
+/// at its end, checksummed again.
+fn relabelled(b: &[u8], version: u32, cut: usize) -> Vec<u8> {
+    let payload = &b[20..b.len() - 8 - cut];
+    let mut out = MAGIC.to_vec();
+    out.extend_from_slice(&version.to_le_bytes());
+    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    out.extend_from_slice(payload);
+    let mut h = Fnv::new();
+    h.write(payload);
+    out.extend_from_slice(&h.finish().to_le_bytes());
+    out
+}
+
 /// A checkpoint without run totals (what drape wrote before they existed) is
 /// version 1, reads back with none, and writes back to the same bytes; one
-/// with them is version 2 and its totals survive the trip.
+/// with them is the current version and all its totals survive the trip; a
+/// version 2 file has the first seven only, and the rest count from its frame.
 #[test]
-fn version_1_has_no_run_totals_and_version_2_keeps_them() {
+fn version_1_has_no_run_totals_version_2_some_and_version_3_all() {
     let mut old = sample();
     old.totals = None;
     let b = bytes(&old);
@@ -133,14 +174,45 @@ fn version_1_has_no_run_totals_and_version_2_keeps_them() {
     assert_eq!(back, old);
     assert_eq!(bytes(&back), b);
     let new = sample();
-    let b2 = bytes(&new);
-    assert_eq!(u32::from_le_bytes(b2[8..12].try_into().unwrap()), VERSION);
-    assert_eq!(b2.len(), b.len() + 36, "seven fields: five of 4 bytes, two of 8");
-    assert_eq!(Checkpoint::read(&b2).unwrap().totals, new.totals);
+    let b3 = bytes(&new);
+    assert_eq!(u32::from_le_bytes(b3[8..12].try_into().unwrap()), VERSION);
+    assert_eq!(b3.len(), b.len() + TOTALS_BYTES);
+    assert_eq!(Checkpoint::read(&b3).unwrap().totals, new.totals);
+    let v2 = Checkpoint::read(&relabelled(&b3, 2, TOTALS_BYTES - 36)).unwrap().totals.unwrap();
+    let t = new.totals.unwrap();
+    let kept = RunTotals { counted_from: new.frame, ..RunTotals::default() };
+    assert_eq!(
+        v2,
+        RunTotals {
+            max_strain: t.max_strain,
+            max_contacts: t.max_contacts,
+            max_penetration: t.max_penetration,
+            max_marble_pairs: t.max_marble_pairs,
+            max_intersections: t.max_intersections,
+            max_intersections_frame: t.max_intersections_frame,
+            ..kept
+        }
+    );
     // A version-1 payload under a version-2 header lacks the totals.
-    let mut relabelled = b.clone();
-    relabelled[8..12].copy_from_slice(&2u32.to_le_bytes());
-    assert_eq!(Checkpoint::read(&relabelled).unwrap_err(), CheckpointError::Truncated { what: "the run totals" });
+    assert_eq!(Checkpoint::read(&relabelled(&b, 2, 0)).unwrap_err(), CheckpointError::Truncated { what: "the run totals" });
+}
+
+/// An unmet condition of an unknown kind, or totals counted from past the
+/// checkpoint's frame, are refused.
+#[test]
+fn run_totals_of_an_unknown_kind_or_from_a_later_frame_are_refused() {
+    let c = sample();
+    let b = bytes(&c);
+    // The kind byte lies before two u32, an f64 and the u32 at the end.
+    let mut bad = b.clone();
+    let at = b.len() - 8 - 4 - 8 - 8 - 1;
+    assert_eq!(bad[at], 2, "the sample's kind: a vertex and a collider");
+    bad[at] = 7;
+    let e = Checkpoint::read(&relabelled(&bad, VERSION, 0)).unwrap_err();
+    assert_eq!(e, CheckpointError::Invalid("the run totals name an unmet condition of kind 7, not 0, 1 or 2".into()));
+    let mut late = c.clone();
+    late.totals = late.totals.map(|t| RunTotals { counted_from: c.frame + 1, ..t });
+    assert!(matches!(Checkpoint::read(&bytes(&late)).unwrap_err(), CheckpointError::Invalid(ref m) if m.contains("past the checkpoint's frame")));
 }
 
 #[test]
