@@ -204,7 +204,7 @@ impl Solver {
         let contacts = ContactQuery::new(model, control, t0, t1, passes);
         laps.lap(&mut profile.setup);
 
-        // An implicit step holds the cloth on what guaranteed contact keeps it off.
+        // An implicit step holds the triangles resting on colliders (guaranteed contact) in its solve.
         let resting = match (model.contact(), &contacts) {
             (Some(settings), Some(q)) if self.settings.integrator.is_implicit() => Some(self.guaranteed.resting(model, settings, q, inv_mass, state, dt)),
             _ => None,

@@ -121,7 +121,7 @@ fn a_resumed_runs_summary_covers_every_frame() {
 /// The solve, guaranteed-contact and collider-crossing lines of a resumed
 /// run's summary are those of the straight run too, the first unmet
 /// condition included: a held vertex in a rising ball's way (explicit), and
-/// the thin rod (backward Euler).
+/// the thin board (backward Euler).
 #[test]
 fn a_resumed_runs_contact_and_solve_figures_cover_every_frame() {
     let dir = scratch("resume-contact");
@@ -129,7 +129,7 @@ fn a_resumed_runs_contact_and_solve_figures_cover_every_frame() {
         stdout(o).lines().filter(|l| ["linear solve:", "guaranteed contact:", "cloth edges inside colliders"].iter().any(|p| l.starts_with(p))).map(str::to_string).collect()
     };
     let held = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/scenes/held_vertex_in_a_rising_ball.toml");
-    for (scene, name, count) in [(held.to_str().unwrap(), "held", 2), ("thin-rod", "rod", 3)] {
+    for (scene, name, count) in [(held.to_str().unwrap(), "held", 2), ("thin-board", "board", 3)] {
         let straight = drape(&dir, &["run", scene, "--frames", "4", "--check-intersections", "--out", &format!("{name}-straight")]);
         ok(&straight);
         let want = lines(&straight);

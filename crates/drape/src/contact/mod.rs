@@ -136,10 +136,14 @@ impl Workspace {
     /// seconds, for an implicit integrator to hold it along
     /// ([`objects::resting`]); `inv_mass` is 0 for pinned and held vertices.
     pub(crate) fn resting(&mut self, model: &Model, settings: &ContactSettings, contacts: &ContactQuery, inv_mass: &[f32], state: &State, dt: f32) -> &[Option<Touch>] {
-        let posed: Vec<Posed> = contacts.posed().map(|(index, collider, from, to, response)| Posed { index, collider, from, to, response }).collect();
-        objects::resting(&posed, &mut self.trees, model.triangles(), inv_mass, &state.positions, settings.thickness, dt, &mut self.objects, &mut self.resting);
+        objects::resting(&posed(Some(contacts)), &mut self.trees, model.triangles(), inv_mass, &state.positions, settings.thickness, dt, &mut self.objects, &mut self.resting);
         &self.resting
     }
+}
+
+/// The colliders in force over the step, posed at its start and end.
+fn posed<'m>(contacts: Option<&ContactQuery<'m>>) -> Vec<Posed<'m>> {
+    contacts.map_or_else(Vec::new, |q| q.posed().map(|(index, collider, from, to, response)| Posed { index, collider, from, to, response }).collect())
 }
 
 /// The two stages on the end-of-step `state`; `start` holds the positions
@@ -163,7 +167,7 @@ pub(crate) fn respond(model: &Model, settings: &ContactSettings, contacts: Optio
     ws.moved.resize(n, false);
     let layers = proximity::Layers { triangles, edges, inv_mass, thickness: settings.thickness, friction: settings.friction, iterations: settings.iterations };
     let pushed_pairs = proximity::resolve(&layers, &ws.pairs, start, &mut state.positions, &mut ws.moved, &mut ws.proximity);
-    let posed: Vec<Posed> = contacts.map_or_else(Vec::new, |q| q.posed().map(|(index, collider, from, to, response)| Posed { index, collider, from, to, response }).collect());
+    let posed = posed(contacts);
     let pushed_triangles = objects::resolve(&posed, &mut ws.trees, triangles, inv_mass, start, &mut state.positions, settings.thickness, settings.iterations, &mut ws.moved, &mut ws.objects);
     let inv_dt = 1.0 / dt;
     for v in (0..n).filter(|&v| ws.moved[v]) {

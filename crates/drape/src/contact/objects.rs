@@ -73,7 +73,7 @@ pub(crate) fn resolve(
             let motion = (0..3).map(|i| a[i].distance(b[i])).fold(0.0f32, f32::max);
             let Some(t) = touch(c, tree, &near, start, tri, thickness + motion, inv_mass) else { continue };
             let denom = (0..3).map(|k| t.w[k] * t.w[k] * inv_mass[tri[k] as usize]).sum();
-            let (s0, s1) = (c.from.transform_point(t.surface), c.to.transform_point(t.surface));
+            let (s0, s1) = t.surface_in_world(c);
             s.touches.push(Touch { tri, w: t.w, n: c.to.rotation * t.normal, s0, s1, mu, denom, pushed: 0.0 });
         }
     }
@@ -117,7 +117,15 @@ struct Closest {
     w: [f32; 3],
     /// The unit direction from the surface to the triangle.
     normal: Vec3,
+    /// The closest point of the collider's surface.
     surface: Vec3,
+}
+
+impl Closest {
+    /// The surface point in the world at the start and at the end of the step.
+    fn surface_in_world(&self, c: &Posed) -> (Vec3, Vec3) {
+        (c.from.transform_point(self.surface), c.to.transform_point(self.surface))
+    }
 }
 
 /// Where the triangle `tri` at `x` comes within `reach` [m] of the collider
@@ -141,20 +149,31 @@ fn touch(c: &Posed, tree: Option<&Bvh>, near: &Near, x: &[Vec3], tri: [u32; 3], 
     Some(Closest { w, normal: ((q - on_surface) / d).as_vec3(), surface: on_surface.as_vec3() })
 }
 
-/// How much farther than the thickness a triangle still rests on a collider
-/// at the start of a step, as a fraction of the thickness: the push leaves
-/// it at the thickness along the normal it had, a little farther where it
-/// turns about an edge; a held triangle hovers at most this much higher.
+/// How much farther than the thickness a triangle may be from a collider at
+/// the start of a step and still rest on it, as a fraction of the
+/// thickness. The push leaves a triangle at the thickness along the normal
+/// it had, a little farther in distance where it turns about an edge; a
+/// held cloth may stay up to this much more than the thickness off the surface.
 const RESTING_MARGIN: f32 = 0.25;
 
-/// The colliders that cloth triangles rest on at the start of a step (`x`):
-/// for each free vertex that carries at least a quarter of such a triangle's
-/// contact point, the surface at that point carried over the step of `dt`
-/// seconds (the most heavily weighted contact when there are several). An
-/// implicit integrator holds these along their normals when they press in,
-/// as it holds the vertices resting on a surface; without this, each step's
-/// solve pulls a cloth lying over an edge into the collider and the push
-/// throws it back out, stretching the cloth a little more every step.
+/// The least weight of a corner in a resting contact point for that corner
+/// to be held by it: a corner that carries less moves the point little, and
+/// holding it would only stiffen the cloth around the contact.
+const RESTING_WEIGHT: f32 = 0.25;
+
+/// The colliders that cloth triangles rest on at the start of a step (`x`),
+/// with the inside of a triangle (over an edge or a corner, on a rod or a
+/// curved surface: a corner of a triangle is a vertex contact): for each free
+/// vertex carrying at least [`RESTING_WEIGHT`] of such a contact point, the
+/// surface at that point carried over the step of `dt` seconds (the
+/// heaviest such contact when there are several). An implicit integrator
+/// holds these along their normals when they press in, as it holds the
+/// vertices resting on a surface, but without friction; without this, each step's solve pulls a
+/// cloth lying over an edge into the collider and the push throws it back
+/// out, stretching the cloth a little more every step. The hold is stronger
+/// than the contact (each such vertex keeps its normal velocity, where only
+/// their weighted sum must), so a triangle turns about an edge over steps,
+/// not within one.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn resting(colliders: &[Posed], trees: &mut Trees, triangles: &[[u32; 3]], inv_mass: &[f32], x: &[Vec3], thickness: f32, dt: f32, s: &mut Scratch, out: &mut Vec<Option<collide::Touch>>) {
     out.clear();
@@ -167,11 +186,13 @@ pub(crate) fn resting(colliders: &[Posed], trees: &mut Trees, triangles: &[[u32;
         let near = Near::new(c.collider.shape(), &c.from);
         for &tri in triangles {
             let Some(t) = touch(c, tree, &near, x, tri, reach, inv_mass) else { continue };
-            let (s0, s1) = (c.from.transform_point(t.surface), c.to.transform_point(t.surface));
-            let surface = collide::Touch { normal: c.to.rotation * t.normal, velocity: (s1 - s0) / dt, response: c.response };
+            let (s0, s1) = t.surface_in_world(c);
+            // Without friction of its own: the hold's impulse at a vertex is not the contact's, and
+            // friction bounded by it held a cloth on a box corner that slides off it. The push's applies.
+            let surface = collide::Touch { normal: c.to.rotation * t.normal, velocity: (s1 - s0) / dt, response: Response::Slide };
             for k in 0..3 {
                 let v = tri[k] as usize;
-                if t.w[k] >= 0.25 && t.w[k] > s.weight[v] && inv_mass[v] != 0.0 {
+                if t.w[k] >= RESTING_WEIGHT && t.w[k] > s.weight[v] && inv_mass[v] != 0.0 {
                     s.weight[v] = t.w[k];
                     out[v] = Some(surface);
                 }

@@ -127,45 +127,74 @@ fn a_held_vertex_in_a_moving_colliders_way_is_reported_and_the_run_goes_on() {
     assert_eq!(state.positions[10 * 21 + 10], Vec3::ZERO, "the held vertex stays held");
 }
 
-/// A cloth over the corner of a box, three quarters of it hanging off two
-/// edges, with guaranteed contact, for 2 s in steps of `dt` [s] by
-/// `integrator`; after every step no cloth edge is in the box and no vertex
-/// inside it. Returns the largest strain over the second second, and the
-/// elastic energy [J] at 1 s and at 2 s.
-fn over_a_box_corner(integrator: &str, dt: f32) -> (f32, f64, f64) {
+/// How a 0.4 m cloth dropped 3 mm onto a box (centre `box_at`, half
+/// extents `half`) went over 2 s in steps of `dt` [s] by `integrator`, with
+/// guaranteed contact, checked after every step for cloth edges and
+/// vertices in the box. The grid is 0.4 of its 2.5 cm cell off the box's
+/// edges, so they cross triangles.
+struct OnABox {
+    /// Largest strain over the second second.
+    strain: f32,
+    /// Elastic energy at 1 s and at 2 s [J].
+    energy: [f64; 2],
+    /// Vertices over the top at the start, and lying on it at the end.
+    over_top: usize,
+    on_top: usize,
+}
+
+fn on_a_box(integrator: &str, dt: f32, box_at: Vec3, half: Vec3) -> OnABox {
     use drape::collide::{Collider, Pose, Response, Shape};
+    let top = box_at.y + half.y;
     let mut g = GridSpec::new(0.4, 0.4, 17, 17);
-    g.origin = Vec3::new(-0.2, 0.103, 0.2);
-    let top = Pose::at(Vec3::new(-0.2, 0.0, -0.2));
-    let table = Collider::fixed("table", Shape::Box { half_extents: Vec3::new(0.2, 0.1, 0.2) }, top, Response::Friction(0.5), "collider[0]").unwrap();
+    g.origin = Vec3::new(-0.19, top + 0.003, 0.19);
+    let table = Collider::fixed("table", Shape::Box { half_extents: half }, Pose::at(box_at), Response::Friction(0.5), "collider[0]").unwrap();
     let m = guaranteed(ModelBuilder::new().cloth(ClothSpec::grid(g)).collider(table), 1e-3);
     let settings = SolverSettings { integrator: Integrator::parse(integrator).unwrap(), ..SolverSettings::default() };
     let (mut state, mut solver) = (State::new(&m), Solver::new(&m, settings));
-    let (steps, mut strain, mut energy) = ((2.0 / dt).round() as u32, 0.0f32, [0.0; 2]);
+    let over = |p: &Vec3| (p.x - box_at.x).abs() < half.x - 0.02 && (p.z - box_at.z).abs() < half.z - 0.02;
+    let over_top = state.positions.iter().filter(|p| over(p)).count();
+    let (steps, mut out) = ((2.0 / dt).round() as u32, OnABox { strain: 0.0, energy: [0.0; 2], over_top, on_top: 0 });
     for s in 1..=steps {
         solver.step(&m, &mut state, &Control::NONE, dt).unwrap();
         let crossings = intersect::count_collider_crossings(&m, &state.positions, state.time);
         let inside = state.positions.iter().filter(|x| m.colliders()[0].penetration(**x, state.time) > 0.0).count();
         assert_eq!((crossings, inside), (0, 0), "{integrator}, step {s}: edges and vertices in the box");
         if 2 * s > steps {
-            strain = strain.max(state.max_strain(&m));
+            out.strain = out.strain.max(state.max_strain(&m));
         }
         if s % (steps / 2) == 0 {
-            energy[(2 * s / steps - 1) as usize] = state.spring_energy(&m);
+            out.energy[(2 * s / steps - 1) as usize] = state.spring_energy(&m);
         }
     }
-    (strain, energy[0], energy[1])
+    out.on_top = state.positions.iter().filter(|p| over(p) && (top..top + 0.01).contains(&p.y)).count();
+    out
 }
 
-/// Backward Euler at 1/240 s holds the cloth on the edges that guaranteed
-/// contact keeps it off, so it settles over them as the explicit step does
-/// at 1/2400 s (without the hold, each solve pulls the cloth into the box and
-/// the push throws it back out: it hung at 35 % strain), and it stores no
-/// more elastic energy as it lies there.
+/// Backward Euler at 1/240 s holds the cloth on the box's edges in its
+/// solve, so a cloth lying over a box with its edges hanging settles as the
+/// explicit step does at 1/2400 s (were the solve to pull it into the box
+/// for the push to throw it back out, it would hang stretched), and stores
+/// no more elastic energy as it lies there.
 #[test]
-fn a_cloth_over_a_box_corner_at_frame_steps_settles_as_with_short_explicit_steps() {
-    let (strain, at_1s, at_2s) = over_a_box_corner("backward-euler", 1.0 / 240.0);
-    let (explicit, ..) = over_a_box_corner("symplectic-euler", 1.0 / 2400.0);
-    assert!(strain < explicit + 0.02, "largest strain over the second second {strain}, explicitly {explicit}");
+fn a_cloth_over_a_boxs_edges_at_frame_steps_settles_as_with_short_explicit_steps() {
+    let (at, half) = (Vec3::new(0.0, 0.0, 0.0), Vec3::new(0.15, 0.1, 0.15));
+    let implicit = on_a_box("backward-euler", 1.0 / 240.0, at, half);
+    let explicit = on_a_box("symplectic-euler", 1.0 / 2400.0, at, half);
+    assert!(implicit.strain < explicit.strain + 0.02, "largest strain over the second second {}, explicitly {}", implicit.strain, explicit.strain);
+    let [at_1s, at_2s] = implicit.energy;
     assert!(at_2s <= 1.2 * at_1s, "elastic energy {at_1s} J at 1 s, {at_2s} J at 2 s");
+    assert!(implicit.over_top > 50, "{} vertices over the top", implicit.over_top);
+    assert_eq!((implicit.on_top, explicit.on_top), (implicit.over_top, implicit.over_top), "every vertex over the top stays on it");
+}
+
+/// The hold does not stick: a cloth with three quarters of it hanging over a
+/// box's corner pulls the rest off the top (more than the friction on the top
+/// and around the edges holds) at frame steps as at short explicit ones.
+#[test]
+fn a_cloth_hanging_mostly_off_a_box_corner_slides_off_as_with_short_explicit_steps() {
+    let (at, half) = (Vec3::new(-0.2, 0.0, -0.2), Vec3::new(0.2, 0.1, 0.2));
+    let implicit = on_a_box("backward-euler", 1.0 / 240.0, at, half);
+    let explicit = on_a_box("symplectic-euler", 1.0 / 2400.0, at, half);
+    assert!(implicit.over_top > 50, "{} vertices over the top", implicit.over_top);
+    assert_eq!((implicit.on_top, explicit.on_top), (0, 0), "vertices left on the top");
 }

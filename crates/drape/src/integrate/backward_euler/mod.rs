@@ -16,8 +16,9 @@
 //! A free vertex resting on a collider at the start of the step and pressed
 //! into it is a filtered constraint too (Baraff & Witkin's §5): its normal
 //! velocity is the surface's, so the springs around it see it held up (with
-//! guaranteed contact, so is a vertex whose triangle rests on a collider's
-//! edge or corner, along that contact's normal);
+//! guaranteed contact, so is a vertex whose triangle rests on a collider with
+//! its inside, over an edge or on a rod, along that contact's normal and
+//! without friction, which the contact push applies);
 //! after the solve its tangential velocity is slowed by its collider's
 //! response, Coulomb friction bounded by the normal impulse the constraint
 //! applied, and where that holds it, the step is solved again with it held

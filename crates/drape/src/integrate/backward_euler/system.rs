@@ -249,18 +249,18 @@ impl Rows {
             if !self.free[r] {
                 continue;
             }
-            if let Some(t) = query.touching(x[i], CONTACT_MARGIN).or_else(|| resting.and_then(|r| r[i])) {
-                let pushed = v[i] + (h / model.mass()[i]) * f[i] - t.velocity;
-                if t.normal.dot(pushed) < 0.0 {
-                    self.contact[r] = Some(t);
-                    count += 1;
-                    // The inverse of the filtered block S·D·S on the tangent plane
-                    // (S·D⁻¹·S would overshoot where D couples normal and tangent).
-                    let nn = outer(t.normal);
-                    let s = Mat3::IDENTITY - nn;
-                    let d = self.diag[r];
-                    self.pre[r] = s * (s * d * s + nn * d.diagonal().element_sum()).inverse() * s;
-                }
+            // Its own contact, or else the one of a triangle of it, whichever it presses into.
+            let pressed = |t: &Touch| t.normal.dot(v[i] + (h / model.mass()[i]) * f[i] - t.velocity) < 0.0;
+            let through_triangle = resting.and_then(|all| all[i]);
+            if let Some(t) = query.touching(x[i], CONTACT_MARGIN).filter(pressed).or(through_triangle.filter(pressed)) {
+                self.contact[r] = Some(t);
+                count += 1;
+                // The inverse of the filtered block S·D·S on the tangent plane
+                // (S·D⁻¹·S would overshoot where D couples normal and tangent).
+                let nn = outer(t.normal);
+                let s = Mat3::IDENTITY - nn;
+                let d = self.diag[r];
+                self.pre[r] = s * (s * d * s + nn * d.diagonal().element_sum()).inverse() * s;
             }
         }
         self.contacts = count;
