@@ -93,8 +93,7 @@ impl Session<'_> {
             self.observer.frame(&state);
             timing.other += t_obs.elapsed() + (t_out - t_stats);
             progress.frame(&FrameStatus { frame: frame as u64, time: state.time, steps: state.step - first_step, detail });
-            let every = run.checkpoint_every;
-            let due = every > 0 && (frame % every == 0 || frame == run.frames);
+            let due = run.checkpoint_due(frame);
             if due {
                 checkpoint(self.out, frame, &state, exporter.as_ref(), &stats.totals)?;
             }

@@ -3,7 +3,7 @@
 //! (a file path or a built-in name).
 
 use crate::error::SceneError;
-use crate::scene::{EmbeddedFiles, ScenePlan, plan_scene, plan_scene_file};
+use crate::scene::{EmbeddedFiles, ScenePlan, SceneText};
 use std::path::Path;
 
 /// A scene compiled into the binary.
@@ -59,20 +59,25 @@ pub fn names() -> String {
 
 /// Reads a scene named by a user: a path that exists is read as a scene
 /// file; otherwise a built-in name is looked up; otherwise the error says
-/// which it looked like. Checked up to building the model: its size is
-/// known, nothing big is allocated.
-pub fn plan_scene_arg(arg: &str) -> Result<ScenePlan, SceneError> {
+/// which it looked like.
+pub fn read_scene_arg(arg: &str) -> Result<SceneText, SceneError> {
     let path = Path::new(arg);
     if path.exists() {
-        return plan_scene_file(path);
+        return SceneText::read(path);
     }
     if let Some(b) = find(arg) {
-        return plan_scene(b.name, &format!("{}.toml (built in)", b.name), b.text, &b.files());
+        return Ok(SceneText { name: b.name.to_string(), label: format!("{}.toml (built in)", b.name), text: b.text.to_string(), files: Box::new(b.files()) });
     }
     let looks_like_path = arg.contains(std::path::MAIN_SEPARATOR) || arg.contains('/') || path.extension().is_some();
     if looks_like_path {
         // Reading reports the missing file with the operating system's reason.
-        return plan_scene_file(path);
+        return SceneText::read(path);
     }
     Err(SceneError::Unknown { name: arg.to_string(), builtins: names() })
+}
+
+/// [`read_scene_arg`], checked up to building the model: its size is known,
+/// nothing big is allocated.
+pub fn plan_scene_arg(arg: &str) -> Result<ScenePlan, SceneError> {
+    read_scene_arg(arg)?.plan()
 }

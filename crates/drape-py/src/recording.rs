@@ -47,8 +47,7 @@ impl Recording {
     /// Exports frame `frame` and writes the checkpoint when one is due.
     pub fn frame(&mut self, scene: &Scene, state: &State, frame: u32, totals: &RunTotals) -> Result<(), ExportError> {
         self.exporter.frame(&mut self.out, frame as usize, state.time, &state.positions)?;
-        let every = self.run.checkpoint_every;
-        if every > 0 && (frame % every == 0 || frame == self.run.frames) {
+        if self.run.checkpoint_due(frame) {
             self.checkpoint(scene, state, frame, totals)?;
         }
         Ok(())

@@ -6,13 +6,12 @@
 use crate::arrays;
 use crate::errors::{scene_error, value_error};
 use crate::simulation::Simulation;
-use drape_io::SceneError;
-use drape_io::builtin::{self, plan_scene_arg};
+use drape_io::builtin::{self, plan_scene_arg, read_scene_arg};
 use drape_io::mesh::{ObjGroup, write_obj};
-use drape_io::scene::{DirFiles, SceneFiles, StoredFiles, plan_scene};
+use drape_io::scene::{SceneText, StoredFiles, plan_scene};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// load_scene(scene, overrides=None, threads=None)
 /// --
@@ -33,7 +32,7 @@ pub fn load_scene(py: Python<'_>, scene: PathBuf, overrides: Option<&Bound<'_, P
     let loaded = match overrides.filter(|o| !o.is_empty()) {
         None => py.detach(|| plan_scene_arg(&arg).and_then(|p| p.build())).map_err(scene_error)?,
         Some(overrides) => {
-            let (name, label, text, files) = source_of(&arg).map_err(scene_error)?;
+            let SceneText { name, label, text, files } = read_scene_arg(&arg).map_err(scene_error)?;
             let edited = overridden(&text, overrides).map_err(|e| match e {
                 // The file itself does not parse: its own message says where.
                 Overridden::Unreadable => plan_scene(&name, &label, &text, files.as_ref()).err().map(scene_error).unwrap_or_else(|| value_error("cannot apply the overrides")),
@@ -89,23 +88,6 @@ pub fn build_scene(py: Python<'_>, document: &Bound<'_, PyDict>, meshes: &Bound<
 #[pyfunction]
 pub fn builtin_scenes() -> Vec<(String, String)> {
     builtin::BUILTINS.iter().map(|b| (b.name.to_string(), b.description())).collect()
-}
-
-/// The text of a scene argument, unchecked, and where its files come from.
-fn source_of(arg: &str) -> Result<(String, String, String, Box<dyn SceneFiles + Sync>), SceneError> {
-    let path = Path::new(arg);
-    if path.exists() {
-        let label = path.display().to_string();
-        let text = drape_io::text::read_text(path).map_err(|error| SceneError::Read { file: label.clone(), error })?;
-        let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "scene".into());
-        let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
-        return Ok((name, label, text, Box::new(DirFiles::new(base))));
-    }
-    if let Some(b) = builtin::find(arg) {
-        return Ok((b.name.to_string(), format!("{}.toml (built in)", b.name), b.text.to_string(), Box::new(b.files())));
-    }
-    // Unknown names and missing files get the loader's own message.
-    Err(plan_scene_arg(arg).err().unwrap_or_else(|| SceneError::Unknown { name: arg.to_string(), builtins: builtin::names() }))
 }
 
 enum Overridden {

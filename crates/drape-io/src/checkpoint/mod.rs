@@ -73,6 +73,14 @@ pub struct RunSettings {
     pub check_intersections: bool,
 }
 
+impl RunSettings {
+    /// Whether a checkpoint is due after `frame`: every `checkpoint_every`
+    /// frames, and at the last.
+    pub fn checkpoint_due(&self, frame: u32) -> bool {
+        self.checkpoint_every > 0 && (frame % self.checkpoint_every == 0 || frame == self.frames)
+    }
+}
+
 /// Everything needed to continue a run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Checkpoint {

@@ -224,3 +224,11 @@ fn non_finite_run_totals_are_refused() {
         assert!(matches!(e, CheckpointError::Invalid(ref m) if m.starts_with("the run totals")), "{strain} {depth}: {e}");
     }
 }
+
+#[test]
+fn a_checkpoint_is_due_every_so_many_frames_and_at_the_last() {
+    let run = RunSettings { frames: 50, format: Format::Obj, checkpoint_every: 20, check_intersections: false };
+    let due: Vec<u32> = (1..=50).filter(|&f| run.checkpoint_due(f)).collect();
+    assert_eq!(due, [20, 40, 50]);
+    assert!(!(1..=50).any(|f| RunSettings { checkpoint_every: 0, ..run }.checkpoint_due(f)), "never without an interval");
+}

@@ -95,11 +95,32 @@ pub fn load_scene_file(path: &Path) -> Result<Scene, SceneError> {
 
 /// Reads a scene file and checks it up to building the model.
 pub fn plan_scene_file(path: &Path) -> Result<ScenePlan, SceneError> {
-    let label = path.display().to_string();
-    let text = crate::text::read_text(path).map_err(|error| SceneError::Read { file: label.clone(), error })?;
-    let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "scene".into());
-    plan_scene(&name, &label, &text, &DirFiles::new(base))
+    SceneText::read(path)?.plan()
+}
+
+/// A scene as read, before it is checked: its name, the label messages give
+/// it, its text, and where the files it names are read from.
+pub struct SceneText {
+    pub name: String,
+    pub label: String,
+    pub text: String,
+    pub files: Box<dyn SceneFiles + Sync>,
+}
+
+impl SceneText {
+    /// Reads a scene file; the files it names are relative to its folder.
+    pub fn read(path: &Path) -> Result<SceneText, SceneError> {
+        let label = path.display().to_string();
+        let text = crate::text::read_text(path).map_err(|error| SceneError::Read { file: label.clone(), error })?;
+        let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "scene".into());
+        Ok(SceneText { name, label, text, files: Box::new(DirFiles::new(base)) })
+    }
+
+    /// Checks it up to building the model.
+    pub fn plan(&self) -> Result<ScenePlan, SceneError> {
+        plan_scene(&self.name, &self.label, &self.text, self.files.as_ref())
+    }
 }
 
 /// Validates scene text. `label` names the file in messages; `files` reads
