@@ -209,3 +209,62 @@ pub(crate) fn resting(colliders: &[Posed], trees: &mut Trees, triangles: &[[u32;
 pub(crate) fn movable(w: &[f32], vertices: &[u32], inv_mass: &[f32]) -> bool {
     w.iter().zip(vertices).filter(|(_, v)| inv_mass[**v as usize] != 0.0).map(|(w, _)| w.abs()).sum::<f32>() >= 0.5
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::collide::{Collider, Pose, Shape};
+
+    const THICKNESS: f32 = 1e-3;
+
+    /// A triangle facing (1, 1, 1) at `gap` [m] from the top corner (0.1, 0.1, 0.1)
+    /// of a 0.2 m cube, that corner's foot at weights `w` of its corners.
+    fn over_the_corner(gap: f32, w: [f32; 3]) -> Vec<Vec3> {
+        let n = Vec3::ONE.normalize();
+        let (u, v) = n.any_orthonormal_pair();
+        let foot = Vec3::splat(0.1) + n * gap;
+        let c = [u, -0.5 * u + 0.866 * v, -0.5 * u - 0.866 * v].map(|d| d * 0.03);
+        let at_w: Vec3 = (0..3).map(|k| c[k] * w[k]).sum();
+        c.iter().map(|&p| p - at_w + foot).collect()
+    }
+
+    fn resting_of(x: &[Vec3], inv_mass: &[f32], to: Pose, dt: f32) -> Vec<Option<collide::Touch>> {
+        let cube = Collider::fixed("cube", Shape::Box { half_extents: Vec3::splat(0.1) }, Pose::IDENTITY, Response::Friction(0.5), "collider[0]").unwrap();
+        let posed = [Posed { index: 0, collider: &cube, from: Pose::IDENTITY, to, response: cube.response() }];
+        let mut out = Vec::new();
+        resting(&posed, &mut Trees::default(), &[[0, 1, 2]], inv_mass, x, THICKNESS, dt, &mut Scratch::default(), &mut out);
+        out
+    }
+
+    /// The corners of a triangle resting on a cube's corner that carry a
+    /// quarter or more of the contact point and are free get the corner's
+    /// surface, its normal along the contact, without friction; a triangle
+    /// beyond the margin rests on nothing.
+    #[test]
+    fn the_free_corners_carrying_a_resting_contact_point_get_its_surface() {
+        let n = Vec3::ONE.normalize();
+        let x = over_the_corner(1.1 * THICKNESS, [1.0 / 3.0; 3]);
+        let all = resting_of(&x, &[1.0; 3], Pose::IDENTITY, 0.01);
+        for t in &all {
+            let t = t.expect("every corner carries a third");
+            assert!(t.normal.dot(n) > 0.999 && t.velocity == Vec3::ZERO && t.response == Response::Slide, "{t:?}");
+        }
+        let pinned = resting_of(&x, &[1.0, 0.0, 1.0], Pose::IDENTITY, 0.01);
+        assert!(pinned[0].is_some() && pinned[1].is_none() && pinned[2].is_some(), "{pinned:?}");
+        let light = resting_of(&over_the_corner(1.1 * THICKNESS, [0.6, 0.3, 0.1]), &[1.0; 3], Pose::IDENTITY, 0.01);
+        assert!(light[0].is_some() && light[1].is_some() && light[2].is_none(), "the corner carrying a tenth is not held: {light:?}");
+        let far = resting_of(&over_the_corner((1.0 + RESTING_MARGIN) * THICKNESS * 1.05, [1.0 / 3.0; 3]), &[1.0; 3], Pose::IDENTITY, 0.01);
+        assert!(far.iter().all(Option::is_none), "{far:?}");
+    }
+
+    /// The surface of a moving collider moves with it over the step.
+    #[test]
+    fn a_moving_colliders_resting_surface_has_its_velocity() {
+        let x = over_the_corner(1.1 * THICKNESS, [1.0 / 3.0; 3]);
+        let moved = resting_of(&x, &[1.0; 3], Pose::at(Vec3::new(0.0, 0.01, 0.0)), 0.01);
+        for t in moved {
+            let t = t.unwrap();
+            assert!((t.velocity - Vec3::Y).length() < 1e-4, "{t:?}");
+        }
+    }
+}
