@@ -68,7 +68,8 @@ pub(crate) fn find(positions: &[Vec3], boxes: &[Aabb], triangles: &[[u32; 3]], e
     let ok = |v: u32| positions[v as usize].is_finite() && boxes[v as usize].min.is_finite() && boxes[v as usize].max.is_finite();
     let union = |vs: &[u32]| if vs.iter().all(|&v| ok(v)) { vs.iter().fold(Aabb::EMPTY, |b, &v| b.union(boxes[v as usize])) } else { Aabb::EMPTY };
     let edge_boxes: Vec<Aabb> = edges.ends.iter().map(|e| union(e)).collect();
-    let far = |vs: &[u32]| vs.iter().map(|&v| reach(positions[v as usize], &boxes[v as usize])).fold(0.0, f64::max);
+    let reaches: Vec<f64> = positions.iter().zip(boxes).map(|(&x, b)| reach(x, b)).collect();
+    let far = |vs: &[u32]| vs.iter().map(|&v| reaches[v as usize]).fold(0.0, f64::max);
     let bvh = Bvh::build(triangles.iter().map(|t| union(t)).collect());
     let mut jobs: Vec<Job> = (0..positions.len().div_ceil(CHUNK))
         .map(|k| Job { first: k * CHUNK, ..Job::default() })
@@ -84,8 +85,12 @@ pub(crate) fn find(positions: &[Vec3], boxes: &[Aabb], triangles: &[[u32; 3]], e
                 bvh.query(&boxes[p], |t| {
                     let tri = triangles[t as usize];
                     if !tri.contains(&(p as u32)) {
-                        let d = point_triangle(x, corners(positions, tri));
-                        if d <= far(&[p as u32]) + far(&tri) {
+                        let (corners, limit) = (corners(positions, tri), far(&[p as u32]) + far(&tri));
+                        if beyond(&[x], &corners, limit) {
+                            return;
+                        }
+                        let d = point_triangle(x, corners);
+                        if d <= limit {
                             job.vt.push(PointTriangle { p: p as u32, t, d });
                         }
                     }
@@ -106,8 +111,12 @@ pub(crate) fn find(positions: &[Vec3], boxes: &[Aabb], triangles: &[[u32; 3]], e
                         if f as usize <= e || edges.first_triangle[f as usize] != t || c == a || c == b || d == a || d == b || !own.overlaps(&edge_boxes[f as usize]) {
                             continue;
                         }
-                        let dist = segment_segment(xa, xb, positions[c as usize].as_dvec3(), positions[d as usize].as_dvec3());
-                        if dist <= own_reach + far(&[c, d]) {
+                        let (xc, xd, limit) = (positions[c as usize].as_dvec3(), positions[d as usize].as_dvec3(), own_reach + far(&[c, d]));
+                        if beyond(&[xa, xb], &[xc, xd], limit) {
+                            continue;
+                        }
+                        let dist = segment_segment(xa, xb, xc, xd);
+                        if dist <= limit {
                             job.ee.push(EdgeEdge { e: e as u32, f, d: dist });
                         }
                     }
@@ -119,6 +128,17 @@ pub(crate) fn find(positions: &[Vec3], boxes: &[Aabb], triangles: &[[u32; 3]], e
         out.point_triangle.extend_from_slice(&job.vt);
         out.edge_edge.extend_from_slice(&job.ee);
     }
+}
+
+/// Whether the hulls of the points `a` and `b` are surely farther apart
+/// than `limit` [m]: the gap between their bounding boxes is a lower bound
+/// on it, taken with a margin far above its rounding.
+#[inline]
+fn beyond(a: &[DVec3], b: &[DVec3], limit: f64) -> bool {
+    let bounds = |p: &[DVec3]| p.iter().fold((p[0], p[0]), |(lo, hi), &x| (lo.min(x), hi.max(x)));
+    let ((alo, ahi), (blo, bhi)) = (bounds(a), bounds(b));
+    let gap = (alo - bhi).max(blo - ahi).max(DVec3::ZERO);
+    gap.length_squared() > (limit * (1.0 + 1e-9) + 1e-12).powi(2)
 }
 
 /// The farthest a vertex at `x` may move within its `b`ox [m]: the distance
