@@ -1,6 +1,7 @@
 //! Checkpoint bytes → checkpoint. A file on disk is untrusted: never a
 //! panic, never an allocation the file's size does not pay for, and what
-//! reads back writes back to the very same bytes. Each input is tried as a
+//! reads back writes back to the very same bytes (a version-2 file as the
+//! current version, which reads back the same checkpoint). Each input is tried as a
 //! whole file, and as a payload given a valid header and checksum, so that
 //! mutations get past the checksum into the decoder.
 #![no_main]
@@ -12,7 +13,11 @@ fn round_trip(bytes: &[u8]) {
     if let Ok(c) = Checkpoint::read(bytes) {
         let mut again = Vec::new();
         c.write(&mut again).expect("writing to memory");
-        assert!(again == bytes, "a checkpoint that reads back writes back the same bytes");
+        if bytes[8..12] == 2u32.to_le_bytes() {
+            assert!(Checkpoint::read(&again).as_ref() == Ok(&c), "an upgraded checkpoint reads back the same");
+        } else {
+            assert!(again == bytes, "a checkpoint that reads back writes back the same bytes");
+        }
     }
 }
 

@@ -60,7 +60,7 @@ class Simulation:
         """Statistics of the last step()/frame() call."""
     @property
     def totals(self) -> _Stats:
-        """Maxima over the frames so far."""
+        """Totals over the frames so far (maxima, sums, the first unmet condition), as a checkpoint keeps them."""
     @property
     def time(self) -> float:
         """Simulated time [s]."""

@@ -33,7 +33,7 @@ def run(scene: SceneLike, out: Union[str, "os.PathLike[str]"], *, frames: Option
     uninterrupted run's; a checkpoint of another scene is refused. Ctrl-C writes a
     checkpoint after the frame in progress, then raises KeyboardInterrupt. Returns a summary:
     out, frames, resumed_from (the checkpoint's frame, or None), time [s],
-    wall_seconds, totals (maxima over the frames)."""
+    wall_seconds, totals (over the frames: see Simulation.totals)."""
     out = Path(out)
     start = time.perf_counter()
     resumed_from = None

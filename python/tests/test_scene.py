@@ -142,4 +142,5 @@ def test_a_held_vertex_driven_into_a_moving_collider_is_named_in_the_statistics(
     assert named, "the ball reaches the held middle vertex"
     assert all(n.endswith(' of cloth "sheet" and collider "ball"') and n.startswith("vertex ") for n in named), named
     # The totals keep the first, with its frame's time.
-    assert sim.totals["contact_unsaved"] > 0 and sim.totals["contact_first_unsaved"].startswith(named[0] + " by t = ")
+    assert sim.totals["contact_unsaved"] > 0 and sim.totals["contact_first_unsaved"] == named[0]
+    assert 0.0 < sim.totals["contact_first_unsaved_time"] <= sim.stats["time"]

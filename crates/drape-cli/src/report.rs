@@ -27,9 +27,6 @@ pub struct RunStats {
     /// Total and kinetic energy at the end [J].
     pub energy: f64,
     pub kinetic: f64,
-    /// The first frame the maxima cover: 0, unless the run was resumed from
-    /// a checkpoint that did not carry the totals before it (version 1).
-    pub covered_from: u32,
     /// The first condition guaranteed contact could not meet, in words.
     first_unsaved: Option<String>,
 }
@@ -57,25 +54,16 @@ impl RunStats {
     }
 
     /// Takes the totals of the frames before a checkpoint at frame `at`
-    /// into account (`None`: the checkpoint had none, so they cover `at` on).
+    /// into account (`None`: the checkpoint had none, so they count from `at`).
     pub fn continue_from(&mut self, model: &Model, at: u32, before: Option<&RunTotals>) {
-        let Some(t) = before else {
-            self.covered_from = at;
-            // `new` counted the state it was given, which is frame `at`.
-            self.totals.max_intersections_frame = at as u64;
-            self.totals.max_crossings_frame = at as u64;
-            self.totals.counted_from = at;
-            return;
-        };
-        // The totals already count frame `at`, the state `new` was given.
+        // `new` counted the state it was given, which is frame `at`; so do the totals.
         let now = self.totals;
-        self.totals = *t;
-        self.totals.max_strain = t.max_strain.max(now.max_strain);
-        if t.counted_from == at {
-            // From a checkpoint without the crossings: they count from `at`.
-            (self.totals.max_crossings, self.totals.max_crossings_frame) = (now.max_crossings, at as u64);
-        }
-        self.first_unsaved = self.totals.first_unsaved(model);
+        self.totals = match before {
+            None => RunTotals { maxima_from: at, counted_from: at, max_intersections_frame: at as u64, max_crossings_frame: at as u64, ..now },
+            Some(t) if t.counted_from == at => RunTotals { max_strain: t.max_strain.max(now.max_strain), max_crossings: now.max_crossings, max_crossings_frame: at as u64, ..*t },
+            Some(t) => RunTotals { max_strain: t.max_strain.max(now.max_strain), ..*t },
+        };
+        self.first_unsaved = self.totals.first_unsaved(model).map(|(what, t)| format!("{what} by t = {t:.4} s"));
     }
 
     /// Records a frame; returns its one-line facts for the progress output
@@ -99,7 +87,7 @@ impl RunStats {
         if self.guaranteed {
             let g = &r.guaranteed;
             if self.first_unsaved.is_none() {
-                self.first_unsaved = self.totals.first_unsaved(model);
+                self.first_unsaved = self.totals.first_unsaved(model).map(|(what, t)| format!("{what} by t = {t:.4} s"));
             }
             parts.push(format!("pushed: layer pairs {} triangles {}  rounds {}  cut short {}  unsaved {}", g.pushed_pairs, g.pushed_triangles, g.rounds, g.limited, g.unsaved));
         }
@@ -198,13 +186,13 @@ pub fn summary(scene: &Scene, format: Format, out: &OutputDir, t: &RunStats, wal
     );
     println!("wall time {:.2} s, {:.0} steps/s", wall, steps as f64 / wall.max(1e-9));
     if first > 0 {
-        println!("{}", match t.covered_from {
-            0 => format!("maxima below over all frames 0..={}", timing.frames),
-            from => format!("maxima below over frames {from}..={} only: the checkpoint is from a drape that did not keep them", timing.frames),
+        let (maxima, counted, last) = (t.totals.maxima_from, t.totals.counted_from, timing.frames);
+        let older = "the run was resumed from a checkpoint of a drape that did not keep them";
+        println!("{}", match (maxima, counted) {
+            (0, 0) => format!("maxima below over all frames 0..={last}"),
+            (0, from) => format!("maxima below over all frames 0..={last}, the solve, guaranteed-contact and collider-crossing figures over frames {from}..={last} only: {older}"),
+            (from, _) => format!("maxima below over frames {from}..={last} only: {older}"),
         });
-        if t.covered_from == 0 && t.totals.counted_from > 0 {
-            println!("the solve, guaranteed-contact and collider-crossing figures over frames {}..={} only: the checkpoint is from a drape that did not keep them", t.totals.counted_from, timing.frames);
-        }
     }
     println!("max strain {:.2} %, energy at the end {:.6} J (kinetic {:.6} J)", t.totals.max_strain * 100.0, t.energy, t.kinetic);
     for line in t.extra_lines() {

@@ -110,7 +110,7 @@ pub fn resume(py: Python<'_>, out: PathBuf, frames: Option<u32>, threads: Option
     let exporter = resumed_exporter(run.format, layout, fps, ckpt.kept_frames);
     sim.recording = Some(Recording { out: dir, exporter, run, fingerprint: ckpt.model_fingerprint });
     sim.run_frames = run.frames.max(ckpt.frame);
-    sim.totals = ckpt.totals.unwrap_or(RunTotals { counted_from: ckpt.frame, ..RunTotals::default() });
+    sim.totals = ckpt.totals.unwrap_or_else(|| RunTotals::resumed_without(&sim.scene.model, &ckpt.state, ckpt.frame));
     sim.restore(ckpt.state, ckpt.frame);
     Ok(sim)
 }

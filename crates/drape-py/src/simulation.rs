@@ -270,9 +270,11 @@ impl Simulation {
     /// iterations, most iterations of a step, largest residual and
     /// unconverged steps; guaranteed contact's most pairs and triangles
     /// pushed, rounds and vertices cut short in a step, its unsaved
-    /// conditions and the first of them in words (None when there was
-    /// none); counted_from, the first frame the solve and guaranteed-contact
-    /// figures cover (0 unless resumed from an older checkpoint).
+    /// conditions, the first of them in words and the time [s] of the frame
+    /// that reported it (None when there was none); maxima_from and
+    /// counted_from, the first frames the maxima and the solve and
+    /// guaranteed-contact figures cover (0 unless resumed from a checkpoint
+    /// of an older drape).
     #[getter]
     fn totals(&self, py: Python<'_>) -> PyResult<Py<PyDict>> {
         let (t, d) = (&self.totals, PyDict::new(py));
@@ -292,7 +294,10 @@ impl Simulation {
         d.set_item("contact_rounds", g.rounds)?;
         d.set_item("contact_cut_short", g.limited)?;
         d.set_item("contact_unsaved", g.unsaved)?;
-        d.set_item("contact_first_unsaved", t.first_unsaved(&self.scene.model))?;
+        let first = t.first_unsaved(&self.scene.model);
+        d.set_item("contact_first_unsaved", first.as_ref().map(|f| f.0.clone()))?;
+        d.set_item("contact_first_unsaved_time", first.map(|f| f.1))?;
+        d.set_item("maxima_from", t.maxima_from)?;
         d.set_item("counted_from", t.counted_from)?;
         Ok(d.unbind())
     }

@@ -4,7 +4,7 @@
 //! refused with one clear line.
 
 use crate::support;
-use drape_io::checkpoint::{CHECKPOINT_FILE_NAME, Checkpoint};
+use drape_io::checkpoint::{CHECKPOINT_FILE_NAME, Checkpoint, Fnv, MAGIC};
 use support::*;
 
 /// Colliders, marbles (back-up), a keyframed pin and a moving ball: every
@@ -114,8 +114,23 @@ fn a_resumed_runs_summary_covers_every_frame() {
     std::fs::write(&checkpoint, v1).unwrap();
     let o = drape(&dir, &["resume", "split", "--frames", "60"]);
     ok(&o);
-    assert!(stdout(&o).contains("maxima below over frames 30..=60 only: the checkpoint is from a drape that did not keep them"), "{}", stdout(&o));
+    assert!(stdout(&o).contains("maxima below over frames 30..=60 only: the run was resumed from a checkpoint of a drape that did not keep them"), "{}", stdout(&o));
     assert_same_frames(&dir.join("straight"), &dir.join("split"), 60, "obj");
+    // As a version-2 file: the maxima, but not the figures added in version 3 (the 89 bytes at the end).
+    let payload = &old[20..old.len() - 8 - 89];
+    let mut v2 = MAGIC.to_vec();
+    v2.extend_from_slice(&2u32.to_le_bytes());
+    v2.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    v2.extend_from_slice(payload);
+    let mut h = Fnv::new();
+    h.write(payload);
+    v2.extend_from_slice(&h.finish().to_le_bytes());
+    std::fs::write(&checkpoint, v2).unwrap();
+    let o = drape(&dir, &["resume", "split", "--frames", "60"]);
+    ok(&o);
+    let line = "maxima below over all frames 0..=60, the solve, guaranteed-contact and collider-crossing figures over frames 30..=60 only: the run was resumed from a checkpoint of a drape that did not keep them";
+    assert!(stdout(&o).contains(line), "{}", stdout(&o));
+    assert_eq!(maxima(&o), want, "resumed from version 2:\n{}\nstraight:\n{}", stdout(&o), stdout(&straight));
 }
 
 /// The solve, guaranteed-contact and collider-crossing lines of a resumed

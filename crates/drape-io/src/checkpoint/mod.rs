@@ -31,8 +31,9 @@
 //! each) and iterations (`u64`); guaranteed contact's most pushed pairs,
 //! pushed triangles, rounds and vertices cut short and its unmet conditions
 //! (`u32` each), the first of these (`u8` kind: 0 none, 1 two vertices, 2 a
-//! vertex and a collider; then two `u32`) and its frame's time (`f64`); the
-//! first frame those figures cover (`u32`).
+//! vertex and a collider; then two `u32`, 0 for none) and its frame's time
+//! (`f64`); the first frames the maxima and the other figures cover (`u32`
+//! each: not 0 when an earlier checkpoint of the run lacked them).
 //!
 //! Every count is checked against the bytes left before anything is
 //! allocated, so a corrupt file is an error, never a huge allocation.

@@ -30,6 +30,7 @@ fn sample() -> Checkpoint {
                 first_unsaved: Some(drape::contact::Unsaved::Collider { vertex: 1, collider: 0 }),
             },
             first_unsaved_time: 0.7,
+            maxima_from: 4,
             counted_from: 10,
         }),
     }
@@ -37,8 +38,8 @@ fn sample() -> Checkpoint {
 
 /// Bytes of the run totals in the current version: the seven of version 2
 /// (five of 4 bytes, two of 8), then two of 8, five of 4 and one of 8 (the
-/// solves), five of 4, 1 + 4 + 4 and 8 (guaranteed contact), 4.
-const TOTALS_BYTES: usize = 36 + 16 + 28 + 20 + 9 + 8 + 4;
+/// solves), five of 4, 1 + 4 + 4 and 8 (guaranteed contact), two of 4.
+const TOTALS_BYTES: usize = 36 + 16 + 28 + 20 + 9 + 8 + 8;
 
 fn bytes(c: &Checkpoint) -> Vec<u8> {
     let mut b = Vec::new();
@@ -203,25 +204,31 @@ fn version_1_has_no_run_totals_version_2_some_and_version_3_all() {
 fn run_totals_of_an_unknown_kind_or_from_a_later_frame_are_refused() {
     let c = sample();
     let b = bytes(&c);
-    // The kind byte lies before two u32, an f64 and the u32 at the end.
+    // The kind byte lies before two u32, an f64 and the two u32 at the end.
     let mut bad = b.clone();
-    let at = b.len() - 8 - 4 - 8 - 8 - 1;
+    let at = b.len() - 8 - 8 - 8 - 8 - 1;
     assert_eq!(bad[at], 2, "the sample's kind: a vertex and a collider");
     bad[at] = 7;
     let e = Checkpoint::read(&relabelled(&bad, VERSION, 0)).unwrap_err();
     assert_eq!(e, CheckpointError::Invalid("the run totals name an unmet condition of kind 7, not 0, 1 or 2".into()));
-    let mut late = c.clone();
-    late.totals = late.totals.map(|t| RunTotals { counted_from: c.frame + 1, ..t });
-    assert!(matches!(Checkpoint::read(&bytes(&late)).unwrap_err(), CheckpointError::Invalid(ref m) if m.contains("past the checkpoint's frame")));
+    // No condition, but vertices: it would not write back the same bytes.
+    bad[at] = 0;
+    let e = Checkpoint::read(&relabelled(&bad, VERSION, 0)).unwrap_err();
+    assert_eq!(e, CheckpointError::Invalid("the run totals name no unmet condition but vertices 1 and 0".into()));
+    for (maxima_from, counted_from) in [(0, c.frame + 1), (11, 10)] {
+        let mut late = c.clone();
+        late.totals = late.totals.map(|t| RunTotals { maxima_from, counted_from, ..t });
+        assert!(matches!(Checkpoint::read(&bytes(&late)).unwrap_err(), CheckpointError::Invalid(ref m) if m.contains("past each other or the checkpoint's frame")), "{maxima_from} {counted_from}");
+    }
 }
 
 #[test]
 fn non_finite_run_totals_are_refused() {
-    for (strain, depth) in [(f32::NAN, 0.0), (0.1, f32::INFINITY), (0.1, -1e-3)] {
+    for (strain, depth, residual, time) in [(f32::NAN, 0.0, 0.0, 0.0), (0.1, f32::INFINITY, 0.0, 0.0), (0.1, -1e-3, 0.0, 0.0), (0.1, 0.0, f32::NAN, 0.0), (0.1, 0.0, 0.0, f64::INFINITY)] {
         let mut c = sample();
-        c.totals = c.totals.map(|t| RunTotals { max_strain: strain, max_penetration: depth, ..t });
+        c.totals = c.totals.map(|t| RunTotals { max_strain: strain, max_penetration: depth, solve: drape::SolveStats { max_residual: residual, ..t.solve }, first_unsaved_time: time, ..t });
         let e = Checkpoint::read(&bytes(&c)).unwrap_err();
-        assert!(matches!(e, CheckpointError::Invalid(ref m) if m.starts_with("the run totals")), "{strain} {depth}: {e}");
+        assert!(matches!(e, CheckpointError::Invalid(ref m) if m.starts_with("the run totals")), "{strain} {depth} {residual} {time}: {e}");
     }
 }
 

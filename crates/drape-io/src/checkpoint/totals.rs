@@ -37,9 +37,13 @@ pub struct RunTotals {
     pub guaranteed: GuaranteeStats,
     /// The time of the frame that reported the first unmet condition [s].
     pub first_unsaved_time: f64,
+    /// The first frame the strain, contact, marble and self-intersection
+    /// maxima cover: 0, unless the run was resumed from a checkpoint
+    /// (version 1) that did not keep them.
+    pub maxima_from: u32,
     /// The first frame the crossing, solve and guaranteed-contact figures
-    /// cover: 0, unless the run was resumed from a checkpoint (version 2)
-    /// that did not keep them.
+    /// cover: 0, unless the run was resumed from a checkpoint (version 1
+    /// or 2) that did not keep them.
     pub counted_from: u32,
 }
 
@@ -47,6 +51,12 @@ impl RunTotals {
     /// The totals of a run starting at `state`.
     pub fn new(model: &Model, state: &State) -> RunTotals {
         RunTotals { max_strain: state.max_strain(model), ..RunTotals::default() }
+    }
+
+    /// The totals of a run resumed at `frame` (`state`) from a checkpoint
+    /// without any (version 1): they count from there.
+    pub fn resumed_without(model: &Model, state: &State, frame: u32) -> RunTotals {
+        RunTotals { maxima_from: frame, counted_from: frame, ..RunTotals::new(model, state) }
     }
 
     /// Adds a frame that ended at `state`, whose steps' merged report is `r`.
@@ -63,9 +73,10 @@ impl RunTotals {
         self.guaranteed.merge(&r.guaranteed);
     }
 
-    /// The first condition guaranteed contact could not meet, in words, with its frame's time.
-    pub fn first_unsaved(&self, model: &Model) -> Option<String> {
-        self.guaranteed.first_unsaved.map(|u| format!("{} by t = {:.4} s", u.describe(model), self.first_unsaved_time))
+    /// The first condition guaranteed contact could not meet, in words, and
+    /// the time of the frame that reported it [s].
+    pub fn first_unsaved(&self, model: &Model) -> Option<(String, f64)> {
+        self.guaranteed.first_unsaved.map(|u| (u.describe(model), self.first_unsaved_time))
     }
 
     pub(super) fn encode<W: Write>(&self, e: &mut Encoder<W>) -> io::Result<()> {
@@ -96,6 +107,7 @@ impl RunTotals {
         e.u32(a)?;
         e.u32(b)?;
         e.f64(self.first_unsaved_time)?;
+        e.u32(self.maxima_from)?;
         e.u32(self.counted_from)
     }
 
@@ -128,6 +140,8 @@ impl RunTotals {
             }
             let (kind, a, b) = (d.u8(what)?, d.u32(what)?, d.u32(what)?);
             let first_unsaved = match kind {
+                // Written as 0, 0: anything else would not write back the same bytes.
+                0 if (a, b) != (0, 0) => return Err(CheckpointError::Invalid(format!("the run totals name no unmet condition but vertices {a} and {b}"))),
                 0 => None,
                 1 => Some(Unsaved::Vertices(a, b)),
                 2 => Some(Unsaved::Collider { vertex: a, collider: b }),
@@ -135,6 +149,7 @@ impl RunTotals {
             };
             t.guaranteed = GuaranteeStats { pushed_pairs: u[0], pushed_triangles: u[1], rounds: u[2], limited: u[3], unsaved: u[4], first_unsaved };
             t.first_unsaved_time = d.f64(what)?;
+            t.maxima_from = d.u32(what)?;
             t.counted_from = d.u32(what)?;
         }
         if !(t.max_strain.is_finite() && t.max_penetration.is_finite() && t.max_penetration >= 0.0 && t.solve.max_residual.is_finite() && t.first_unsaved_time.is_finite()) {
@@ -143,8 +158,8 @@ impl RunTotals {
                 t.max_strain, t.max_penetration, t.solve.max_residual, t.first_unsaved_time
             )));
         }
-        if t.counted_from > frame {
-            return Err(CheckpointError::Invalid(format!("the run totals count from frame {}, past the checkpoint's frame {frame}", t.counted_from)));
+        if t.counted_from > frame || t.maxima_from > t.counted_from {
+            return Err(CheckpointError::Invalid(format!("the run totals count from frames {} and {}, past each other or the checkpoint's frame {frame}", t.maxima_from, t.counted_from)));
         }
         Ok(t)
     }

@@ -111,7 +111,8 @@ impl GuaranteeStats {
         self.pushed_triangles = self.pushed_triangles.max(later.pushed_triangles);
         self.rounds = self.rounds.max(later.rounds);
         self.limited = self.limited.max(later.limited);
-        self.unsaved += later.unsaved;
+        // Saturating: a resumed run's sum comes from a file.
+        self.unsaved = self.unsaved.saturating_add(later.unsaved);
         self.first_unsaved = self.first_unsaved.or(later.first_unsaved);
     }
 }

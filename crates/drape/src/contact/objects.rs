@@ -239,7 +239,7 @@ mod tests {
     /// The corners of a triangle resting on a cube's corner that carry a
     /// quarter or more of the contact point and are free get the corner's
     /// surface, its normal along the contact, without friction; a triangle
-    /// beyond the margin rests on nothing.
+    /// rests on it up to the margin, and not beyond.
     #[test]
     fn the_free_corners_carrying_a_resting_contact_point_get_its_surface() {
         let n = Vec3::ONE.normalize();
@@ -253,8 +253,10 @@ mod tests {
         assert!(pinned[0].is_some() && pinned[1].is_none() && pinned[2].is_some(), "{pinned:?}");
         let light = resting_of(&over_the_corner(1.1 * THICKNESS, [0.6, 0.3, 0.1]), &[1.0; 3], Pose::IDENTITY, 0.01);
         assert!(light[0].is_some() && light[1].is_some() && light[2].is_none(), "the corner carrying a tenth is not held: {light:?}");
-        let far = resting_of(&over_the_corner((1.0 + RESTING_MARGIN) * THICKNESS * 1.05, [1.0 / 3.0; 3]), &[1.0; 3], Pose::IDENTITY, 0.01);
-        assert!(far.iter().all(Option::is_none), "{far:?}");
+        for (scale, rests) in [(0.95, true), (1.05, false)] {
+            let at = resting_of(&over_the_corner((1.0 + RESTING_MARGIN) * THICKNESS * scale, [1.0 / 3.0; 3]), &[1.0; 3], Pose::IDENTITY, 0.01);
+            assert!(at.iter().all(|t| t.is_some() == rests), "at {scale} of the margin: {at:?}");
+        }
     }
 
     /// The surface of a moving collider moves with it over the step.

@@ -238,11 +238,12 @@ pub struct SolveStats {
 impl SolveStats {
     /// Combines the solves of later steps into these.
     pub fn merge(&mut self, later: &SolveStats) {
-        self.steps += later.steps;
-        self.iterations += later.iterations;
+        // Saturating: a resumed run's sums come from a file.
+        self.steps = self.steps.saturating_add(later.steps);
+        self.iterations = self.iterations.saturating_add(later.iterations);
         self.max_iterations = self.max_iterations.max(later.max_iterations);
         self.max_residual = self.max_residual.max(later.max_residual);
-        self.unconverged += later.unconverged;
+        self.unconverged = self.unconverged.saturating_add(later.unconverged);
         self.contacts = self.contacts.max(later.contacts);
     }
     /// Mean iterations per step (0 without steps).
