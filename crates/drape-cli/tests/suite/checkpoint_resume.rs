@@ -135,8 +135,8 @@ fn a_resumed_runs_summary_covers_every_frame() {
 
 /// The solve, guaranteed-contact and collider-crossing lines of a resumed
 /// run's summary are those of the straight run too, the first unmet
-/// condition included: a held vertex in a rising ball's way (explicit), and
-/// the thin board (backward Euler).
+/// condition included, and so are its frames: a held vertex in a rising
+/// ball's way (explicit), and the thin board (backward Euler).
 #[test]
 fn a_resumed_runs_contact_and_solve_figures_cover_every_frame() {
     let dir = scratch("resume-contact");
@@ -153,6 +153,8 @@ fn a_resumed_runs_contact_and_solve_figures_cover_every_frame() {
         let o = drape(&dir, &["resume", &format!("{name}-split"), "--frames", "4"]);
         ok(&o);
         assert_eq!(lines(&o), want, "resumed:\n{}\nstraight:\n{}", stdout(&o), stdout(&straight));
+        // And the same frames: the implicit step's resting contacts come from the state alone.
+        assert_same_frames(&dir.join(format!("{name}-straight")), &dir.join(format!("{name}-split")), 4, "obj");
     }
 }
 
