@@ -142,13 +142,18 @@ struct OnABox {
     on_top: usize,
 }
 
-fn on_a_box(integrator: &str, dt: f32, box_at: Vec3, half: Vec3) -> OnABox {
+/// The cloth of [`on_a_box`] and its box.
+fn cloth_on_a_box(box_at: Vec3, half: Vec3) -> Model {
     use drape::collide::{Collider, Pose, Response, Shape};
-    let top = box_at.y + half.y;
     let mut g = GridSpec::new(0.4, 0.4, 17, 17);
-    g.origin = Vec3::new(-0.19, top + 0.003, 0.19);
+    g.origin = Vec3::new(-0.19, box_at.y + half.y + 0.003, 0.19);
     let table = Collider::fixed("table", Shape::Box { half_extents: half }, Pose::at(box_at), Response::Friction(0.5), "collider[0]").unwrap();
-    let m = guaranteed(ModelBuilder::new().cloth(ClothSpec::grid(g)).collider(table), 1e-3);
+    guaranteed(ModelBuilder::new().cloth(ClothSpec::grid(g)).collider(table), 1e-3)
+}
+
+fn on_a_box(integrator: &str, dt: f32, box_at: Vec3, half: Vec3) -> OnABox {
+    let top = box_at.y + half.y;
+    let m = cloth_on_a_box(box_at, half);
     let settings = SolverSettings { integrator: Integrator::parse(integrator).unwrap(), ..SolverSettings::default() };
     let (mut state, mut solver) = (State::new(&m), Solver::new(&m, settings));
     let over = |p: &Vec3| (p.x - box_at.x).abs() < half.x - 0.02 && (p.z - box_at.z).abs() < half.z - 0.02;
@@ -197,4 +202,22 @@ fn a_cloth_hanging_mostly_off_a_box_corner_slides_off_as_with_short_explicit_ste
     let explicit = on_a_box("symplectic-euler", 1.0 / 2400.0, at, half);
     assert!(implicit.over_top > 50, "{} vertices over the top", implicit.over_top);
     assert_eq!((implicit.on_top, explicit.on_top), (0, 0), "vertices left on the top");
+}
+
+/// The solve's resting contacts give the same bits on 1 and 2 threads.
+#[test]
+fn resting_contacts_at_frame_steps_do_not_depend_on_the_thread_count() {
+    let m = cloth_on_a_box(Vec3::ZERO, Vec3::new(0.15, 0.1, 0.15));
+    let settings = SolverSettings { integrator: Integrator::parse("backward-euler").unwrap(), ..SolverSettings::default() };
+    let run = |threads: usize| {
+        let (mut state, mut solver) = (State::new(&m), Solver::new(&m, settings).with_threads(threads).unwrap());
+        let mut held = 0;
+        for _ in 0..72 {
+            held = held.max(solver.step(&m, &mut state, &Control::NONE, 1.0 / 240.0).unwrap().solve.contacts);
+        }
+        (state, held)
+    };
+    let ((a, held), (b, _)) = (run(1), run(2));
+    assert!(held > 0, "the solve held the cloth on the box");
+    assert_eq!((a.positions, a.velocities), (b.positions, b.velocities));
 }
