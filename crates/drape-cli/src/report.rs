@@ -27,8 +27,6 @@ pub struct RunStats {
     /// Total and kinetic energy at the end [J].
     pub energy: f64,
     pub kinetic: f64,
-    /// The first condition guaranteed contact could not meet, in words.
-    first_unsaved: Option<String>,
 }
 
 impl RunStats {
@@ -55,7 +53,7 @@ impl RunStats {
 
     /// Takes the totals of the frames before a checkpoint at frame `at`
     /// into account (`None`: the checkpoint had none, so they count from `at`).
-    pub fn continue_from(&mut self, model: &Model, at: u32, before: Option<&RunTotals>) {
+    pub fn continue_from(&mut self, at: u32, before: Option<&RunTotals>) {
         // `new` counted the state it was given, which is frame `at`; so do the totals.
         let now = self.totals;
         self.totals = match before {
@@ -63,7 +61,6 @@ impl RunStats {
             Some(t) if t.counted_from == at => RunTotals { max_strain: t.max_strain.max(now.max_strain), max_crossings: now.max_crossings, max_crossings_frame: at as u64, ..*t },
             Some(t) => RunTotals { max_strain: t.max_strain.max(now.max_strain), ..*t },
         };
-        self.first_unsaved = self.totals.first_unsaved(model).map(|(what, t)| format!("{what} by t = {t:.4} s"));
     }
 
     /// Records a frame; returns its one-line facts for the progress output
@@ -86,9 +83,6 @@ impl RunStats {
         }
         if self.guaranteed {
             let g = &r.guaranteed;
-            if self.first_unsaved.is_none() {
-                self.first_unsaved = self.totals.first_unsaved(model).map(|(what, t)| format!("{what} by t = {t:.4} s"));
-            }
             parts.push(format!("pushed: layer pairs {} triangles {}  rounds {}  cut short {}  unsaved {}", g.pushed_pairs, g.pushed_triangles, g.rounds, g.limited, g.unsaved));
         }
         if self.intersections {
@@ -116,7 +110,7 @@ impl RunStats {
     }
 
     /// Summary lines beyond the basics.
-    pub fn extra_lines(&self) -> Vec<String> {
+    pub fn extra_lines(&self, model: &Model) -> Vec<String> {
         let mut out = Vec::new();
         let s = &self.totals.solve;
         if s.steps > 0 {
@@ -146,7 +140,7 @@ impl RunStats {
         }
         if self.guaranteed {
             let g = &self.totals.guaranteed;
-            let first = self.first_unsaved.as_ref().map_or(String::new(), |w| format!(" (the first: {w})"));
+            let first = self.totals.first_unsaved(model).map_or(String::new(), |(what, t)| format!(" (the first: {what} by t = {t:.4} s)"));
             out.push(format!(
                 "guaranteed contact: at most {} layer pairs and {} triangles off colliders pushed apart in a step, at most {} rounds, at most {} vertices cut short; {} conditions a pinned or held vertex or a moving collider broke{first}",
                 g.pushed_pairs, g.pushed_triangles, g.rounds, g.limited, g.unsaved
@@ -195,7 +189,7 @@ pub fn summary(scene: &Scene, format: Format, out: &OutputDir, t: &RunStats, wal
         });
     }
     println!("max strain {:.2} %, energy at the end {:.6} J (kinetic {:.6} J)", t.totals.max_strain * 100.0, t.energy, t.kinetic);
-    for line in t.extra_lines() {
+    for line in t.extra_lines(&scene.model) {
         println!("{line}");
     }
     if t.totals.solve.unconverged > 0 {

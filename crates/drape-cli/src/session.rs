@@ -59,7 +59,7 @@ impl Session<'_> {
         let progress = Progress::resumed(at as u64, run.frames as u64, self.quiet);
         let mut stats = RunStats::new(model, &state, run.check_intersections);
         if at > 0 {
-            stats.continue_from(model, at, before);
+            stats.continue_from(at, before);
         }
         let first_step = state.step;
         let checkpoint = |out: &mut OutputDir, frame: u32, state: &State, exporter: &dyn Exporter, totals: &RunTotals| {
